@@ -17,8 +17,8 @@ import control
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
-from .core.frequency import direct_response, inverse_response
-from .core.realization import direct_matrices, inverse_matrices, mode_groups
+from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
+from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
 from .errors import ModelError
 
@@ -68,7 +68,8 @@ def build_model(spacecraft, at: Point = "G") -> Model:
     tree = place(*flatten(spacecraft))
     moments = subtree_moments(tree)
     props = mass_properties(tree, moments)
-    model = Model(spacecraft, tree, props, structured_model(tree, np.zeros(3), moments), "O")
+    structure = ported_model(tree) if has_ports(tree) else structured_model(tree, np.zeros(3), moments)
+    model = Model(spacecraft, tree, props, structure, "O")
     model._check_definite()
     return model.at(at)
 
@@ -155,11 +156,14 @@ class Model:
         """Names of the states of the (non-minimal) realisation."""
         ids = _unique_ids([identifier(p.split("/", 1)[-1]) for p in self.tree.paths])
         names = []
-        for body, idx in mode_groups(self.structure):
+        structured = getattr(self.structure, "extended", self.structure)
+        for body, idx in mode_groups(structured):
             names += [f"{ids[body]}_eta{k + 1}" for k in range(len(idx))]
             names += [f"{ids[body]}_deta{k + 1}" for k in range(len(idx))]
         for body in self.tree.spinner_body:
             names += [f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"]
+        internal = [identifier(label) for label in getattr(self.structure, "internal_labels", ())]
+        names += [f"q_{i}" for i in internal] + [f"dq_{i}" for i in internal]
         return tuple(names)
 
     # ---------------------------------------------------------- models

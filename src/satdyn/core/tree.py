@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import gc
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -86,6 +86,16 @@ class Topology:
     mode_at_cg : ndarray of bool, shape (nm,)
         The participation factors were given at the centre of mass (L_A).
     spinner_body : ndarray of int, shape (ns,)
+    port_body : ndarray of int, shape (np,)
+        The flexible body of each port (ports of a body are contiguous).
+    port_names, port_paths : tuple of str
+        Port names and their paths (``Platform/Mast/tip``).
+    port_mode : ndarray of int, shape (nr,)
+        For each row of ``port_shapes``: the mode (index into the modes) it belongs to;
+        the rows of port k are those where ``port_row == k``.
+    port_row : ndarray of int, shape (nr,)
+    attach_port : ndarray of int, shape (nb,)
+        The port each body is attached at (-1: at a point of a rigid parent).
     """
 
     names: tuple[str, ...]
@@ -102,6 +112,16 @@ class Topology:
     mode_body: np.ndarray
     mode_at_cg: np.ndarray
     spinner_body: np.ndarray
+    port_body: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    port_names: tuple[str, ...] = ()
+    port_paths: tuple[str, ...] = ()
+    port_mode: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    port_row: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    attach_port: np.ndarray | None = None
+
+    @property
+    def n_ports(self) -> int:
+        return len(self.port_body)
 
     @property
     def hub_name(self) -> str:
@@ -163,6 +183,12 @@ class LocalData:
         As given (L_P, or L_A where ``Topology.mode_at_cg``).
     omega, zeta : (nm,)
     spin_rate, spin_inertia : (ns,)
+    port_point : (np, 3)
+        Each port's point C from its body's anchor P, in the body frame (m).
+    port_shapes : (nr, 6)
+        Psi_C^T: one row per (port, mode), the motion of C per unit modal coordinate (body frame).
+    port_flexibility : (np, 6, 6)
+        Static flexibility at C (body frame); zero where not given.
     """
 
     anchor: np.ndarray
@@ -177,10 +203,14 @@ class LocalData:
     zeta: np.ndarray
     spin_rate: np.ndarray
     spin_inertia: np.ndarray
+    port_point: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    port_shapes: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    port_flexibility: np.ndarray = field(default_factory=lambda: np.zeros((0, 6, 6)))
 
     #: Number of trailing (per-item) dimensions of each array.
     CORE = {"anchor": 2, "orientation": 3, "joint_axis": 2, "joint_angle": 1, "mass": 1, "cg": 2, "inertia": 3,
-            "participation": 2, "omega": 1, "zeta": 1, "spin_rate": 1, "spin_inertia": 1}
+            "participation": 2, "omega": 1, "zeta": 1, "spin_rate": 1, "spin_inertia": 1,
+            "port_point": 2, "port_shapes": 2, "port_flexibility": 3}
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -223,6 +253,12 @@ class FlatTree:
     omega, zeta : (nm,)
     spinner_momentum : (ns,)
         h = I_w Omega about each spinning top's z axis (N m s).
+    port_point : (np, 3)
+        Each port's point C in R_b, from O.
+    port_shapes : (nr, 6)
+        Psi_C^T of each (port, mode) row, projected in R_b.
+    port_flexibility : (np, 6, 6)
+        Static flexibility at C, in R_b.
     """
 
     topology: Topology
@@ -236,6 +272,9 @@ class FlatTree:
     omega: np.ndarray
     zeta: np.ndarray
     spinner_momentum: np.ndarray
+    port_point: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    port_shapes: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    port_flexibility: np.ndarray = field(default_factory=lambda: np.zeros((0, 6, 6)))
 
     def __getattr__(self, name):  # the topology's attributes read through the tree
         if name == "topology":
@@ -274,8 +313,10 @@ class _Builder:
         self.joints: list[dict] = []  # in post-order
         self.modes: list[tuple[int, object]] = []
         self.spinners: list[tuple[int, object]] = []
+        self.ports: list[tuple[int, object, str]] = []  # (body, port, path)
+        self.mode_start: dict[int, int] = {}
 
-    def add(self, kind, name, path, loc, parent, depth, joint, mass_data, anchor, orientation, chain=()):
+    def add(self, kind, name, path, loc, parent, depth, joint, mass_data, anchor, orientation, chain=(), port=-1):
         # plain Python numbers here, converted to arrays in bulk by result()
         revolute = joint is not None and joint.type == "revolute"
         i = mass_data.inertia
@@ -285,11 +326,11 @@ class _Builder:
             "axis": joint.axis if revolute else (0.0, 0.0, 1.0),
             "angle": float(joint.angle) if revolute else 0.0,
             "anchor": anchor, "orientation": orientation, "mass": float(mass_data.mass), "cg": mass_data.cg,
-            "inertia": (i.xx, i.yy, i.zz, i.xy, i.xz, i.yz),
+            "inertia": (i.xx, i.yy, i.zz, i.xy, i.xz, i.yz), "port": port,
         })
         return len(self.rows) - 1
 
-    def visit(self, appendages, parent, depth, chain, loc) -> None:
+    def visit(self, appendages, parent, depth, chain, loc, ports=None) -> None:
         for i, app in enumerate(appendages):
             body = app.body
             here = (*loc, "appendages", i)
@@ -300,14 +341,24 @@ class _Builder:
                 token = {"label": f"Joint: {app.name}/{self.rows[parent]['name']}", "path": path}
                 own = (*chain, id(token))
             mass_data = body.hub if body.type == "assembly" else body
+            port, anchor = -1, app.anchor
+            if ports is not None:  # on a port of a flexible parent: anchored at the port's point
+                port = ports[app.port]
+                anchor = self.ports[port][1].point
             index = self.add(body.type, app.name, path, here, parent, depth, app.joint, mass_data,
-                             app.anchor, app.orientation, own)
+                             anchor, app.orientation, own, port)
             if token is not None:
                 token["body"] = index
             if body.type == "assembly":
                 self.visit(body.appendages, index, depth + 1, own, (*here, "body"))
             elif body.type == "flexible":
+                self.mode_start[index] = sum(b.modes.count for _, b in self.modes)
                 self.modes.append((index, body))
+                if body.ports:
+                    first = len(self.ports)
+                    self.ports.extend((index, p, f"{path}/{p.name}") for p in body.ports)
+                    names = {p.name: first + k for k, p in enumerate(body.ports)}
+                    self.visit(body.appendages, index, depth + 1, own, (*here, "body"), names)
             elif body.type == "spinner":
                 self.spinners.append((index, body))
             if token is not None:
@@ -334,6 +385,14 @@ class _Builder:
             mode_at_cg=np.array([b.modes.reference == "cg" for _, b in self.modes for _ in range(b.modes.count)],
                                 dtype=bool),
             spinner_body=np.array([i for i, _ in self.spinners], dtype=int),
+            port_body=np.array([b for b, _, _ in self.ports], dtype=int),
+            port_names=tuple(p.name for _, p, _ in self.ports),
+            port_paths=tuple(path for _, _, path in self.ports),
+            port_mode=np.array([self.mode_start[b] + m for b, p, _ in self.ports for m in range(len(p.shapes[0]))],
+                               dtype=int),
+            port_row=np.array([k for k, (_, p, _) in enumerate(self.ports) for _ in range(len(p.shapes[0]))],
+                              dtype=int),
+            attach_port=np.array([r["port"] for r in rows], dtype=int),
         )
         local = LocalData(
             anchor=np.array([r["anchor"] for r in rows], dtype=float).reshape(-1, 3),
@@ -349,8 +408,18 @@ class _Builder:
             zeta=np.array([z for _, b in self.modes for z in b.modes.damping], dtype=float),
             spin_rate=np.array([b.spin_rate for _, b in self.spinners], dtype=float),
             spin_inertia=np.array([b.spin_inertia for _, b in self.spinners], dtype=float),
+            port_point=np.array([p.point for _, p, _ in self.ports], dtype=float).reshape(-1, 3),
+            port_shapes=_port_rows(self.ports),
+            port_flexibility=np.array([np.zeros((6, 6)) if p.flexibility is None else p.flexibility
+                                       for _, p, _ in self.ports], dtype=float).reshape(-1, 6, 6),
         )
         return topology, local
+
+
+def _port_rows(ports) -> np.ndarray:
+    """(rows, 6): Psi_C^T of every port, stacked port by port."""
+    blocks = [np.array(p.shapes, dtype=float).T for _, p, _ in ports]
+    return np.concatenate(blocks, axis=0) if blocks else np.zeros((0, 6))
 
 
 def _tensors(entries: np.ndarray) -> np.ndarray:
@@ -425,10 +494,22 @@ def place(topology: Topology, local: LocalData) -> FlatTree:
         return np.broadcast_to(a, batch + a.shape[a.ndim - core:])
 
     nm = topology.n_modes
+    ports = {}
+    if topology.n_ports:
+        pb = topology.port_body
+        rp = rot[..., pb, :, :]
+        ports["port_point"] = anchor[..., pb, :] + _apply(rp, local.port_point)
+        rr = rot[..., pb[topology.port_row], :, :]
+        sh = local.port_shapes
+        ports["port_shapes"] = np.concatenate([_apply(rr, sh[..., :3]), _apply(rr, sh[..., 3:])], axis=-1)
+        r6 = np.zeros(rp.shape[:-2] + (6, 6))
+        r6[..., :3, :3] = rp
+        r6[..., 3:, 3:] = rp
+        ports["port_flexibility"] = r6 @ local.port_flexibility @ np.swapaxes(r6, -1, -2)
     return FlatTree(
         topology=topology, rotation=rot, anchor=anchor, mass=full(local.mass, 1), cg=cg, inertia=inertia,
         joint_axis=full(joint_axis, 2), mode_participation=np.broadcast_to(lhub, batch + (nm, 6)),
         omega=full(local.omega, 1), zeta=full(local.zeta, 1),
-        spinner_momentum=full(local.spin_inertia * local.spin_rate, 1),
+        spinner_momentum=full(local.spin_inertia * local.spin_rate, 1), **ports,
     )
 

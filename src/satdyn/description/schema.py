@@ -42,6 +42,7 @@ __all__ = [
     "RigidBody",
     "Modes",
     "FlexibleBody",
+    "Port",
     "SpinningTop",
     "Assembly",
     "Clamped",
@@ -213,8 +214,42 @@ def _no_children(kind: str):
     return model_validator(mode="before")(check)
 
 
+class Port(_Frozen):
+    """A point C of a flexible body where appendages are attached or outputs are read.
+
+    ``shapes`` is the 6 x N matrix of the motions of C per unit modal
+    coordinate of the body's cantilevered modes (clamped at P): rows are the
+    translations (m) then the rotations (rad) of C in the body frame, columns
+    the N modes, for modes normalised to unit modal mass (the normalisation of
+    the participation factors). See docs/flexible-trees.md.
+    """
+
+    name: Name = Field(description="Name of the port (appendages name it; outputs are labelled by it).")
+    point: Vector3 = Field(description="The point C in the body frame, from the anchor P (m).")
+    shapes: Annotated[list[list[Real]], Field(min_length=6, max_length=6)] = Field(
+        description="6 x N motions of C per unit modal coordinate, in the body frame (m, rad).")
+    flexibility: Annotated[list[Vector3 | Annotated[list[Real], Field(min_length=6, max_length=6)]],
+                           Field(min_length=6, max_length=6)] | None = Field(
+        default=None,
+        description="Static flexibility of the body clamped at P, at C (6 x 6, body frame: displacement and "
+                    "rotation of C per unit force and torque at C; m/N, rad/(N m)). When given, the residual "
+                    "flexibility of the modes left out is added, so that the statics at C are exact.")
+
+    _col = field_validator("point", mode="before")(classmethod(lambda cls, v: _column(v)))
+
+    @property
+    def shape_matrix(self) -> np.ndarray:
+        """Psi_C (6 x N)."""
+        return np.array(self.shapes, dtype=float)
+
+
 class FlexibleBody(_Frozen):
-    """A flexible appendage: rigid mass properties plus cantilevered modes (eq. 2.6)."""
+    """A flexible appendage: rigid mass properties plus cantilevered modes (eq. 2.6).
+
+    With ``ports`` (points C whose motions per mode are given), it may carry
+    appendages attached at its ports (the two-port model of
+    docs/flexible-trees.md).
+    """
 
     type: Literal["flexible"] = "flexible"
     mass: Positive = Field(description="Mass (kg).")
@@ -224,9 +259,12 @@ class FlexibleBody(_Frozen):
     )
     inertia: Inertia = Field(description="Inertia at the centre of mass, in the appendage frame (kg m^2).")
     modes: Modes
+    ports: list[Port] = Field(default_factory=list, description="Points C of the body with their mode shapes.")
+    appendages: list[Appendage] = Field(
+        default_factory=list, description="Appendages attached at ports (each names its port).")
 
     _col = field_validator("cg", mode="before")(classmethod(lambda cls, v: _column(v)))
-    _leaf = _no_children("flexible")
+    _unique = field_validator("appendages")(classmethod(lambda cls, v: _unique_names(v)))
 
     @model_validator(mode="after")
     def _residual_mass(self) -> FlexibleBody:
@@ -238,6 +276,11 @@ class FlexibleBody(_Frozen):
                 f"D_P - L_P^T L_P must be positive definite; smallest eigenvalue {smallest:.6g} "
                 "(check the participation factors, their reference point and the mass)"
             )
+        from .ports import port_problems
+
+        problems = port_problems(self)
+        if problems:
+            raise ValueError("; ".join(problems))
         return self
 
     def rigid_mass_at_anchor(self) -> np.ndarray:
@@ -361,7 +404,12 @@ class Appendage(_Frozen):
     """An appendage: where and how it is attached, and what it is."""
 
     name: Name = Field(description="Name used in the channel labels (SA{i}.Name).")
-    anchor: Vector3 = Field(description="Anchoring point P in the parent frame, from the parent's origin (m).")
+    anchor: Vector3 | None = Field(
+        default=None, description="Anchoring point P in the parent frame, from the parent's origin (m); "
+                                  "omitted for an appendage attached at a port of a flexible body.")
+    port: Name | None = Field(
+        default=None, description="The port of the parent flexible body the appendage is attached at "
+                                  "(its anchor is then the port's point).")
     orientation: Annotated[list[Vector3], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]],
         description="TM: direction cosine matrix whose columns are x_a, y_a, z_a in the parent frame.",
@@ -371,6 +419,15 @@ class Appendage(_Frozen):
 
     _col = field_validator("anchor", mode="before")(classmethod(lambda cls, v: _column(v)))
     _ori = field_validator("orientation", mode="before")(classmethod(lambda cls, v: _orientation(v)))
+
+    @model_validator(mode="after")
+    def _anchor_or_port(self) -> Appendage:
+        if self.anchor is None and self.port is None:
+            raise ValueError("anchor: field required (the anchoring point P in the parent frame, m)")
+        if self.anchor is not None and self.port is not None:
+            raise ValueError(f"give either anchor or port, not both (the anchor of an appendage on port "
+                             f"{self.port!r} is the port's point)")
+        return self
 
     @field_validator("orientation")
     @classmethod
@@ -405,9 +462,19 @@ class Assembly(_Frozen):
     appendages: list[Appendage] = Field(default_factory=list)
 
     _unique = field_validator("appendages")(classmethod(lambda cls, v: _unique_names(v)))
+    _ports = model_validator(mode="after")(lambda self: _no_ports(self))
 
 
 Body = Annotated[Union[RigidBody, FlexibleBody, SpinningTop, Assembly], Field(discriminator="type")]
+
+
+def _no_ports(owner):
+    from .ports import misplaced_ports
+
+    problems = misplaced_ports(owner.appendages)
+    if problems:
+        raise ValueError("; ".join(problems))
+    return owner
 
 
 def _unique_names(appendages: list[Appendage]) -> list[Appendage]:
@@ -447,6 +514,7 @@ class Spacecraft(_Frozen):
 
     @model_validator(mode="after")
     def _uncertain_paths(self) -> Spacecraft:
+        _no_ports(self)
         if self.uncertain:
             problems = path_problems(self, self.uncertain)
             if problems:
@@ -456,5 +524,6 @@ class Spacecraft(_Frozen):
 
 
 Appendage.model_rebuild()
+FlexibleBody.model_rebuild()
 Assembly.model_rebuild()
 Spacecraft.model_rebuild()
