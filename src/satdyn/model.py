@@ -189,13 +189,30 @@ class Model:
                          name=f"{identifier(self.name)}_direct")
         return _minimal(sys) if minimal else sys
 
-    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
+    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES, *,
+                      points: Sequence = (), attitude: bool = False) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.
 
         The exact inverse of :meth:`direct_model` (SDT's ``InverseTotalModel``).
         Its poles are the modes of the free-floating spacecraft.
+
+        Parameters
+        ----------
+        points : sequence, optional
+            Extra outputs: the linear and angular accelerations (R_b) of points, each a port of a
+            flexible body (``"Mast/tip"``), a body's name (its anchor) or ``(body, [x, y, z])`` (a
+            point of a rigid body, in its frame from its anchor); labelled ``Trans. X <point>`` ...
+            ``Rot. Z <point>`` (see :mod:`satdyn.outputs`).
+        attitude : bool, optional
+            Add the hub's rate and small-angle attitude (``Rate X <hub>``, ``Angle X <hub>``),
+            the integrals of its angular acceleration.
         """
         self._check_dense(max_states)
+        if points or attitude:
+            from .outputs import inverse_with_outputs
+
+            sys = inverse_with_outputs(self, points, attitude)
+            return _minimal(sys) if minimal else sys
         sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
                          outputs=list(self.acceleration_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_inverse")
@@ -213,6 +230,15 @@ class Model:
         )
 
     # ---------------------------------------------------------- frequency responses
+    def point_response(self, omega, points: Sequence) -> np.ndarray:
+        """Accelerations of points (see :meth:`inverse_model`) per unit force at the reference point.
+
+        Returns an array (6 x len(points), channels, len(omega)), from the structured form.
+        """
+        from .outputs import point_response
+
+        return point_response(self, omega, points)
+
     def frequency_response(self, omega, model: str = "inverse") -> np.ndarray:
         """Frequency response of the direct or inverse model, from the structured form.
 

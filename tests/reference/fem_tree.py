@@ -193,3 +193,37 @@ def tree_assembly(hub: RigidHub, parts: Sequence[Part]) -> TreeModel:
                 g_tot += t_p.T @ g6 @ t_p
     return TreeModel(0.5 * (m_tot + m_tot.T), 0.5 * (k_tot + k_tot.T), 0.5 * (g_tot - g_tot.T), n_joints,
                      frames, nodes, positions)
+
+
+def cantilever_with_tip(beam: Beam, mass: float, cg: Sequence[float], inertia: np.ndarray,
+                        n_modes: int | None = None) -> dict:
+    """Modal data of a beam carrying a rigid body at its tip node, as one flexible body.
+
+    The body's 6x6 mass at the tip node (rigidly attached there, cg from the node in the
+    beam frame) is added to the beam's mass matrix; then the rigid mass properties, the
+    clamped-free modes and L_P are computed as in ``fem.cantilever_modal_data``. Returns
+    ``mass``, ``cg``, ``inertia``, ``omega``, ``L_P``, ``shapes``.
+    """
+    k, m = beam_matrices(beam)
+    m = m.copy()
+    m[-6:, -6:] += _rigid_mass(mass, np.asarray(cg, dtype=float), np.asarray(inertia, dtype=float))
+    t_r = rigid_modes(beam.node_positions())
+    d_p = t_r.T @ m @ t_r
+    d_p = 0.5 * (d_p + d_p.T)
+    total = d_p[0, 0]
+    pa = -np.array([d_p[2, 4], d_p[0, 5], d_p[1, 3]]) / total
+    inertia_a = d_p[3:, 3:] + total * skew(pa) @ skew(pa)
+    free = slice(6, None)
+    w2, phi = scipy.linalg.eigh(k[free, free], m[free, free])
+    if n_modes is not None:
+        w2, phi = w2[:n_modes], phi[:, :n_modes]
+    return {"mass": float(total), "cg": pa, "inertia": 0.5 * (inertia_a + inertia_a.T), "omega": np.sqrt(w2),
+            "L_P": phi.T @ (m[free, :] @ t_r), "shapes": phi}
+
+
+def static_flexibility(beam: Beam, node: int) -> np.ndarray:
+    """6x6 static flexibility of the clamped beam at a node (beam frame): K_ff^-1 block."""
+    k, _ = beam_matrices(beam)
+    flex = np.linalg.inv(k[6:, 6:])
+    s = slice(6 * (node - 1), 6 * node)
+    return flex[s, s]

@@ -172,6 +172,7 @@ class PortedModel:
         n = self.n_physical
         if self.n_internal == 0:
             return d
+        _residual_inverse(d[..., n:, n:], self.internal_labels)
         return d[..., :n, :n] - d[..., :n, n:] @ np.linalg.solve(d[..., n:, n:], d[..., n:, :n])
 
     def at(self, point) -> PortedModel:
@@ -201,9 +202,11 @@ def _internal(tree: FlatTree) -> Internal:
         labels += [f"Mode {k + 1} {top.paths[b]}" for k in range(len(modes))]
         col += len(modes)
     residual_columns = {}
+    attach = top.attach_port if top.attach_port is not None else np.zeros(0, dtype=int)
+    loaded = set(attach[attach >= 0].tolist())
     for k in range(top.n_ports):
         flex = tree.port_flexibility[..., k, :, :]
-        if not np.any(flex):
+        if k not in loaded or not np.any(flex):  # a free port takes no load: no residual deflection
             continue
         rows = np.flatnonzero(top.port_row == k)
         psi = tree.port_shapes[..., rows, :]                      # (..., N, 6) = Psi^T in R_b
@@ -345,7 +348,7 @@ def ported_model(tree: FlatTree, point=None) -> PortedModel:
         zeta=np.array(np.broadcast_to(tree.zeta, batch + (top.n_modes,))[..., rows]),
         mode_body=np.asarray(top.mode_body)[rows].copy(), gyro_inputs=gyro,
         gyro_momentum=np.asarray(tree.spinner_momentum).copy())
-    carrier_modes = np.concatenate([m for m, _ in internal.mode_columns.values()])
+    carrier_modes = np.concatenate([np.zeros(0, dtype=int)] + [m for m, _ in internal.mode_columns.values()])
     w_int = np.array(np.broadcast_to(tree.omega, batch + (top.n_modes,))[..., carrier_modes])
     pm = PortedModel(extended, n0, stiffness, damping, jac, internal.labels, port_jac, w_int)
     return pm if point is None else pm.at(point)

@@ -1,0 +1,304 @@
+"""Flexible bodies carrying appendages (two-port models) against a monolithic FE model.
+
+Each spacecraft is modelled twice, independently:
+
+* satdyn: every beam described by its cantilevered modal data and its mode
+  shapes at a node (a port), computed by ``tests/reference/fem.py`` for the beam
+  alone; the bodies it carries attached at that port;
+* ``tests/reference/fem_tree.py``: the whole tree assembled as one FE model, free
+  in space (hub, beams, rigid bodies, joints, a wheel's gyroscopic matrix).
+
+With all the modes kept, satdyn's model is an exact change of coordinates of the
+FE model: free-free frequencies, the condensed direct model and the response of a
+node must agree to round-off.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from numpy.testing import assert_allclose
+from scipy.spatial.transform import Rotation
+
+import satdyn
+from satdyn.core.ports import direct_response, inverse_response
+
+from reference.fem import Beam, RigidHub, cantilever_modal_data
+from reference.fem_tree import Part, cantilever_with_tip, static_flexibility, tree_assembly
+
+HUB = RigidHub(mass=50.0, cg=[0.1, -0.05, 0.02], inertia=np.array([[10.0, 0.2, 0], [0.2, 12, 0.1], [0, 0.1, 14]]))
+BEAM = Beam(length=2.0, n_elements=4, E=1e7, G=4e6, rho=1000.0, A=1e-2, Iy=2e-5, Iz=1e-5, J=2.5e-5,
+            rotary_inertia=True)
+TIP_INERTIA = np.diag([0.3, 0.2, 0.25])
+FREQUENCIES = (0.37j, 3.1j, 17.0j, 0.4 + 55.0j)
+
+
+def _inertia(m) -> dict:
+    return {"xx": m[0, 0], "yy": m[1, 1], "zz": m[2, 2], "xy": m[0, 1], "xz": m[0, 2], "yz": m[1, 2]}
+
+
+def tip_node(beam: Beam) -> int:
+    return beam.n_elements
+
+
+def flexible(beam: Beam, appendages=(), n_modes=None, ports=True, data=None, flexibility=False) -> dict:
+    """A beam as a satdyn flexible body with a port ``tip`` at its last node."""
+    data = cantilever_modal_data(beam, n_modes) if data is None else data
+    node = tip_node(beam)
+    body = {"type": "flexible", "mass": data["mass"], "cg": data["cg"].tolist(),
+            "inertia": _inertia(data["inertia"]),
+            "modes": {"participation": data["L_P"].tolist(), "frequencies": data["omega"].tolist(),
+                      "damping": [0.0] * len(data["omega"])}}
+    if ports:
+        port = {"name": "tip", "point": beam.node_positions()[node].tolist(),
+                "shapes": data["shapes"][6 * (node - 1):6 * node, :].tolist()}
+        if flexibility:
+            port["flexibility"] = static_flexibility(beam, node).tolist()
+        body["ports"] = [port]
+        body["appendages"] = list(appendages)
+    return body
+
+
+def spacecraft(appendages) -> satdyn.Spacecraft:
+    return satdyn.Spacecraft.model_validate({
+        "hub": {"name": "Hub", "mass": HUB.mass, "cg": list(HUB.cg), "inertia": _inertia(HUB.inertia)},
+        "appendages": appendages})
+
+
+def rigid_tip() -> dict:
+    return {"name": "Mass", "port": "tip",
+            "body": {"type": "rigid", "mass": 3.0, "cg": [0.1, 0.05, -0.02], "inertia": _inertia(TIP_INERTIA)}}
+
+
+def free_free(model) -> np.ndarray:
+    poles = np.linalg.eigvals(model.inverse_model().A)
+    return np.sort(np.abs(poles[np.abs(poles) > 1e-6]))[::2]
+
+
+def check_against_fe(sc, fe, at=(0.3, -0.2, 0.1)):
+    model = satdyn.build_model(sc, at=list(at))
+    w = fe.frequencies()
+    assert_allclose(free_free(model), w, rtol=1e-9)
+    for s in FREQUENCIES:
+        ref = fe.direct_model(s, at)
+        assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+        assert_allclose(model.direct_model()(s), ref, atol=1e-8 * np.abs(ref).max())
+    return model
+
+
+# --------------------------------------------------------------------------- FE cases
+
+
+def test_beam_with_rigid_tip_mass():
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0], "body": flexible(BEAM, [rigid_tip()])}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.5, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], mass=3.0, cg=[0.1, 0.05, -0.02],
+                                  inertia=TIP_INERTIA)])
+    check_against_fe(sc, fe)
+
+
+def _l_shape(rot1, anchor, rot2):
+    second = Beam(length=1.2, n_elements=3, E=2e7, G=8e6, rho=800.0, A=1e-2, Iy=1e-5, Iz=3e-5, J=2e-5,
+                  rotary_inertia=True)
+    sc = spacecraft([{"name": "Boom", "anchor": list(anchor), "orientation": rot1.tolist(),
+                      "body": flexible(BEAM, [{"name": "Arm", "port": "tip", "orientation": rot2.tolist(),
+                                               "body": flexible(second, ports=False)}])}])
+    fe = tree_assembly(HUB, [Part(anchor=anchor, orientation=rot1, beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], orientation=rot2, beam=second)])
+    return sc, fe
+
+
+def test_beam_carrying_a_beam_l_shape():
+    rot2 = Rotation.from_euler("z", 90, degrees=True).as_matrix()
+    check_against_fe(*_l_shape(np.eye(3), (0.8, 0.0, 0.2), rot2))
+
+
+@settings(max_examples=5, deadline=None)
+@given(st.tuples(*[st.floats(-3.0, 3.0)] * 3), st.tuples(*[st.floats(-3.0, 3.0)] * 3),
+       st.tuples(*[st.floats(-1.0, 1.0)] * 3))
+def test_l_shape_any_orientation(rv1, rv2, anchor):
+    rot1 = Rotation.from_rotvec(rv1).as_matrix()
+    rot2 = Rotation.from_rotvec(rv2).as_matrix()
+    check_against_fe(*_l_shape(rot1, anchor, rot2), at=anchor)
+
+
+def test_beam_carrying_a_revolute_joint_and_a_rigid_body():
+    axis = np.array([0.0, 0.6, 0.8])
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.0, 0.0], "body": flexible(BEAM, [
+        {"name": "Arm", "port": "tip", "joint": {"type": "revolute", "axis": axis.tolist()},
+         "body": {"type": "rigid", "mass": 4.0, "cg": [0.4, 0.1, 0.0], "inertia": _inertia(TIP_INERTIA)}}])}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.0, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], joint_axis=axis, mass=4.0,
+                                  cg=[0.4, 0.1, 0.0], inertia=TIP_INERTIA)])
+    model = check_against_fe(sc, fe)
+    assert model.channels[-1] == "Joint: Arm/Beam"
+
+
+def test_beam_carrying_a_spinning_wheel():
+    h_w, spin = 0.05, 200.0
+    wheel = {"name": "Wheel", "port": "tip", "orientation": Rotation.from_euler("x", 30, degrees=True)
+             .as_matrix().tolist(),
+             "body": {"type": "spinner", "mass": 2.0, "spin_rate": spin, "spin_inertia": h_w,
+                      "radial_inertia": 0.03}}
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.0, 0.0], "body": flexible(BEAM, [wheel])}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.0, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], mass=2.0,
+                                  orientation=np.array(wheel["orientation"]), inertia=np.diag([0.03, 0.03, h_w]),
+                                  spin_momentum=h_w * spin)])
+    model = satdyn.build_model(sc, at="O")
+    for s in FREQUENCIES:
+        ref = fe.direct_model(s)
+        assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+    # gyroscopic free-free poles: the non-zero eigenvalues of the FE quadratic problem
+    fe_poles = fe.poles()
+    fe_poles = np.sort_complex(fe_poles[np.abs(fe_poles) > 1e-3])
+    poles = np.linalg.eigvals(model.inverse_model().A)
+    poles = np.sort_complex(poles[np.abs(poles) > 1e-3])
+    assert len(poles) == len(fe_poles)
+    assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=1e-7)
+
+
+def test_point_outputs_equal_the_fe_nodes_response():
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0], "body": flexible(BEAM, [rigid_tip()])}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.5, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], mass=3.0, cg=[0.1, 0.05, -0.02],
+                                  inertia=TIP_INERTIA)])
+    model = satdyn.build_model(sc, at="O")
+    lever = np.array([0.3, 0.0, 0.1])   # a point of the tip mass, from its anchor (the tip node)
+    sys = model.inverse_model(points=["Beam/tip", ("Mass", lever)], attitude=True)
+    assert sys.output_labels[6:9] == ["accel_x_Beam_tip", "accel_y_Beam_tip", "accel_z_Beam_tip"]
+    assert sys.output_labels_sdt[6:8] == ("Trans. X Beam/tip", "Trans. Y Beam/tip")
+    assert sys.output_labels_sdt[-6:] == tuple(f"{k} {x} Hub" for k in ("Rate", "Angle") for x in "XYZ")
+    node = fe.nodes[0][tip_node(BEAM)]
+    from reference.fem import twist_transport
+    point = twist_transport(-lever) @ node   # a rigid point beyond the node: tau_{Q node}, QN = -lever
+    for s in FREQUENCIES:
+        ref_tip, ref_point = fe.response(s, node), fe.response(s, point)
+        out = sys(s)
+        assert_allclose(out[6:12], ref_tip, atol=1e-8 * np.abs(ref_tip).max())
+        assert_allclose(out[12:18], ref_point, atol=1e-8 * np.abs(ref_point).max())
+        hub_rot = fe.response(s, np.eye(6, fe.M.shape[0], 3)[:3])
+        assert_allclose(out[-6:-3], hub_rot / s, atol=1e-8 * np.abs(hub_rot / s).max())
+        assert_allclose(out[-3:], hub_rot / s**2, atol=1e-8 * np.abs(hub_rot / s**2).max())
+        structured = model.point_response([abs(s.imag)], ["Beam/tip"])[..., 0] if s.real == 0 else None
+        if structured is not None:
+            assert_allclose(structured, ref_tip, atol=1e-9 * np.abs(ref_tip).max())
+
+
+# --------------------------------------------------------------------------- analytic
+
+
+SLENDER = Beam(length=1.0, n_elements=12, E=7e10, G=2.6e10, rho=2700.0, A=1e-4, Iy=1e-9, Iz=1e-9, J=2e-9)
+
+
+def test_two_chained_beams_are_one_cantilever_of_twice_the_length():
+    """beta_n L = 1.8751, 4.6941, 7.8548 for a cantilever of length 2 l (Euler-Bernoulli)."""
+    sc = spacecraft([{"name": "Inner", "anchor": [0.5, 0, 0],
+                      "body": flexible(SLENDER, [{"name": "Outer", "port": "tip",
+                                                  "body": flexible(SLENDER, ports=False)}])}])
+    model = satdyn.build_model(sc)
+    poles = np.linalg.eigvals(model.direct_model().A)        # the modes of the tree clamped to the hub
+    w = np.unique(np.round(np.abs(poles), 6))                # Iy = Iz: the y and z bendings coincide
+    length = 2 * SLENDER.length
+    scale = np.sqrt(SLENDER.E * SLENDER.Iz / (SLENDER.rho * SLENDER.A * length**4))
+    bending = w[:3]                                           # axial and torsion modes are far above
+    assert_allclose(bending, np.array([1.8751041, 4.6940911, 7.8547574])**2 * scale, rtol=2e-5)
+    assert_allclose(np.array([1.8751, 4.6941, 7.8548])**2 * scale, bending, rtol=1e-4)
+
+
+def _tip_deflection(model, port: str, force: np.ndarray) -> np.ndarray:
+    """Static motion of a port under a force there, the hub clamped: K_i q = J^T F, x = J q."""
+    pm = model.structure
+    k = [i for i, p in enumerate(model.tree.topology.port_paths) if p.endswith(port)][0]
+    j = pm.port_jacobians[k][:, pm.n_physical:]
+    q = np.linalg.solve(pm.stiffness, j.T @ force)
+    return j @ q
+
+
+def test_static_tip_deflection_of_the_chain():
+    """P (2l)^3 / 3EI at the tip of two chained beams; rotation P (2l)^2 / 2EI."""
+    sc = spacecraft([{"name": "Inner", "anchor": [0.0, 0, 0],
+                      "body": flexible(SLENDER, [{"name": "Outer", "port": "tip",
+                                                  "body": flexible(SLENDER)}])}])
+    model = satdyn.build_model(sc)
+    p, length, ei = 2.0, 2 * SLENDER.length, SLENDER.E * SLENDER.Iz
+    x = _tip_deflection(model, "Outer/tip", np.array([0, p, 0, 0, 0, 0]))
+    assert_allclose(x[1], p * length**3 / (3 * ei), rtol=1e-10)
+    assert_allclose(x[5], p * length**2 / (2 * ei), rtol=1e-10)
+
+
+def test_residual_flexibility_makes_truncated_statics_exact():
+    """Three modes: the modal flexibility misses part of PL^3/3EI; the port's static flexibility restores it."""
+    p, ei = 2.0, SLENDER.E * SLENDER.Iz
+    exact = p * SLENDER.length**3 / (3 * ei)
+    force = np.array([0, 0, p, 0, 0, 0])
+    sensor = {"name": "Sensor", "port": "tip", "body": {"type": "rigid", "mass": 0.1,
+                                                        "inertia": {"xx": 1e-4, "yy": 1e-4, "zz": 1e-4}}}
+    truncated = satdyn.build_model(spacecraft([{"name": "B", "anchor": [0, 0, 0],
+                                                "body": flexible(SLENDER, [sensor], n_modes=3)}]))
+    corrected = satdyn.build_model(spacecraft([{"name": "B", "anchor": [0, 0, 0],
+                                                "body": flexible(SLENDER, [sensor], n_modes=3, flexibility=True)}]))
+    assert abs(_tip_deflection(truncated, "B/tip", force)[2] / exact - 1) > 1e-3
+    assert_allclose(_tip_deflection(corrected, "B/tip", force)[2], exact, rtol=1e-9)
+
+
+# --------------------------------------------------------------------------- consistency
+
+
+def test_one_port_no_appendage_is_the_leaf_model():
+    leaf = satdyn.build_model(spacecraft([{"name": "B", "anchor": [1, 0.2, 0], "body": flexible(BEAM, ports=False)}]))
+    ported = satdyn.build_model(spacecraft([{"name": "B", "anchor": [1, 0.2, 0], "body": flexible(BEAM)}]))
+    assert ported.channels == leaf.channels
+    omega = np.logspace(-1, 2.5, 60)
+    for kind in ("direct", "inverse"):
+        ref = leaf.frequency_response(omega, kind)
+        assert_allclose(ported.frequency_response(omega, kind), ref, atol=1e-10 * np.abs(ref).max())
+    assert_allclose(ported.structure.feedthrough, leaf.structure.feedthrough, atol=1e-10)
+    assert_allclose(np.sort(np.abs(np.linalg.eigvals(ported.inverse_model().A))),
+                    np.sort(np.abs(np.linalg.eigvals(leaf.inverse_model().A))), rtol=1e-9, atol=1e-9)
+
+
+def test_tip_body_on_a_port_equals_the_tip_body_in_the_beam():
+    """The rigid tip in the flexible body's own mass (modes recomputed) gives the same model."""
+    inner = cantilever_with_tip(BEAM, 3.0, [0.1, 0.05, -0.02], TIP_INERTIA)
+    merged = satdyn.build_model(spacecraft([{"name": "B", "anchor": [1, 0.5, 0],
+                                             "body": flexible(BEAM, ports=False, data=inner)}]))
+    ported = satdyn.build_model(spacecraft([{"name": "B", "anchor": [1, 0.5, 0],
+                                             "body": flexible(BEAM, [rigid_tip()])}]))
+    assert_allclose(ported.total_mass, merged.total_mass, rtol=1e-12)
+    assert_allclose(ported.inertia_at_cg, merged.inertia_at_cg, rtol=1e-10, atol=1e-10)
+    for s in FREQUENCIES:
+        ref = direct_response(merged.structure, s)[0]
+        assert_allclose(direct_response(ported.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+        ref = inverse_response(merged.structure, s)[0]
+        assert_allclose(inverse_response(ported.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+
+
+def test_truncated_modes_bound_the_fe_frequencies():
+    """A Ritz reduction of the FE tree: each frequency at or above the exact one."""
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0], "body": flexible(BEAM, [rigid_tip()], n_modes=8)}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.5, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], mass=3.0, cg=[0.1, 0.05, -0.02],
+                                  inertia=TIP_INERTIA)])
+    w = free_free(satdyn.build_model(sc))
+    exact = fe.frequencies()
+    assert np.all(w >= exact[:len(w)] * (1 - 1e-9))
+    assert_allclose(w[:2], exact[:2], rtol=5e-3)
+    # the residual flexibility at the port brings the frequencies closer (statics exact at C)
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0],
+                      "body": flexible(BEAM, [rigid_tip()], n_modes=8, flexibility=True)}])
+    corrected = free_free(satdyn.build_model(sc))
+    assert np.all(np.abs(corrected[:2] / exact[:2] - 1) < np.abs(w[:2] / exact[:2] - 1))
+
+
+@pytest.mark.parametrize("at", ["G", "O", "B", "Mass", [0.2, 0.4, -1.0]])
+def test_reference_points_move_the_model(at):
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0], "body": flexible(BEAM, [rigid_tip()])}])
+    model = satdyn.build_model(sc, at=at)
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.5, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], mass=3.0, cg=[0.1, 0.05, -0.02],
+                                  inertia=TIP_INERTIA)])
+    ref = fe.direct_model(2.3j, model.reference_point)
+    assert_allclose(direct_response(model.structure, 2.3j)[0], ref, atol=1e-9 * np.abs(ref).max())
