@@ -26,7 +26,7 @@ import numpy as np
 
 from .core.assembly import mass_properties, structured_model, subtree_moments
 from .core.checks import inertia_problems, residual_mass_problems
-from .core.realization import direct_matrices, inverse_matrices
+from .core.ports import direct_matrices, has_ports, inverse_matrices, ported_model
 from .core.tree import FlatTree, LocalData, Topology, flatten, place
 from .description.uncertain import parse_path
 from .errors import DescriptionError, ModelError, Problem
@@ -119,7 +119,7 @@ def _targets(values: Mapping[str, np.ndarray], joint_angles) -> set[str]:
         names |= {"angle": {"joint_angle"}, "anchor": {"anchor"}, "mass": {"mass"}, "cg": {"cg"},
                   "xx": {"inertia"}, "yy": {"inertia"}, "zz": {"inertia"}, "xy": {"inertia"}, "xz": {"inertia"},
                   "yz": {"inertia"}, "frequencies": {"omega"}, "damping": {"zeta"},
-                  "participation": {"participation"}, "spin_rate": {"spin_rate"},
+                  "participation": {"participation"}, "spin_rate": {"spin_rate"}, "shapes": {"port_shapes"},
                   "spin_inertia": {"spin_inertia", "inertia"}, "radial_inertia": {"inertia"}}.get(last, set())
     return names
 
@@ -146,6 +146,12 @@ def _assign(topology: Topology, local: LocalData, loc: tuple, value: np.ndarray)
     if rest[:1] != ("body",):
         raise KeyError(f"not a numeric parameter of the description: {_fmt(loc)}")
     field = rest[1:]
+    if kind == "flexible" and field[:1] == ("ports",) and len(field) == 5 and field[2] == "shapes":
+        ports = np.flatnonzero(topology.port_body == body)
+        k = int(ports[_index(field[1], len(ports))])
+        rows = np.flatnonzero(topology.port_row == k)
+        local.port_shapes[..., rows[_index(field[4], len(rows))], _index(field[3], 6)] = value
+        return
     if kind == "flexible" and field[:1] == ("modes",):
         modes = np.flatnonzero(topology.mode_body == body)
         name = field[1] if len(field) > 1 else None
@@ -261,7 +267,8 @@ class ModelBatch:
         moments = subtree_moments(tree)
         self._props = mass_properties(tree, moments)
         self._at = at
-        self.structure = structured_model(tree, self._point(at), moments)
+        self.structure = (ported_model(tree, self._point(at)) if has_ports(tree)
+                          else structured_model(tree, self._point(at), moments))
 
     def _point(self, at: Point) -> np.ndarray:
         shape = self.tree.batch_shape
@@ -339,11 +346,14 @@ class ModelBatch:
         tree = FlatTree(topology=self.tree.topology, **{
             name: take(getattr(self.tree, name)) for name in
             ("rotation", "anchor", "mass", "cg", "inertia", "joint_axis", "mode_participation", "omega",
-             "zeta", "spinner_momentum")})
+             "zeta", "spinner_momentum", "port_point", "port_shapes", "port_flexibility")})
         from .core.assembly import MassProperties, StructuredModel
 
         props = MassProperties(float(take(self._props.mass)), take(self._props.cg), take(self._props.inertia))
         s = self.structure
+        if has_ports(tree):
+            label = self._at if isinstance(self._at, str) else "point"
+            return Model(self.spacecraft, tree, props, ported_model(tree, take(s.point)), label)
         structure = StructuredModel(point=take(s.point), mass_matrix=take(s.mass_matrix),
                                     modal_inputs=take(s.modal_inputs), omega=take(s.omega), zeta=take(s.zeta),
                                     mode_body=s.mode_body, gyro_inputs=take(s.gyro_inputs),

@@ -61,7 +61,7 @@ def flexible(beam: Beam, appendages=(), n_modes=None, ports=True, data=None, fle
     return body
 
 
-def spacecraft(appendages) -> satdyn.Spacecraft:
+def spacecraft(appendages, **_) -> satdyn.Spacecraft:
     return satdyn.Spacecraft.model_validate({
         "hub": {"name": "Hub", "mass": HUB.mass, "cg": list(HUB.cg), "inertia": _inertia(HUB.inertia)},
         "appendages": appendages})
@@ -302,3 +302,68 @@ def test_reference_points_move_the_model(at):
                                   inertia=TIP_INERTIA)])
     ref = fe.direct_model(2.3j, model.reference_point)
     assert_allclose(direct_response(model.structure, 2.3j)[0], ref, atol=1e-9 * np.abs(ref).max())
+
+
+# --------------------------------------------------------------------------- through the machinery
+
+
+def _tip_spacecraft(**extra):
+    return spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0],
+                        "body": flexible(BEAM, [rigid_tip()], n_modes=6)}], **extra)
+
+
+def test_batch_equals_separate_builds():
+    sc = _tip_spacecraft()
+    mass = np.array([1.0, 3.0, 7.0])
+    shape = np.array([0.5, 0.8, 1.1]) * sc.appendages[0].body.ports[0].shapes[1][0]
+    assert abs(shape[0]) > 0.1
+    batch = satdyn.build_batch(sc, {"appendages[0].body.appendages[0].body.mass": mass,
+                                    "appendages[0].body.ports[0].shapes[1][0]": shape})
+    omega = np.array([0.5, 4.0, 30.0])
+    fr = batch.frequency_response(omega)
+    for k in range(3):
+        data = sc.model_dump()
+        data["appendages"][0]["body"]["appendages"][0]["body"]["mass"] = mass[k]
+        data["appendages"][0]["body"]["ports"][0]["shapes"][1][0] = shape[k]
+        single = satdyn.build_model(satdyn.Spacecraft.model_validate(data))
+        assert_allclose(fr[k], single.frequency_response(omega), rtol=1e-10, atol=1e-14)
+        assert_allclose(batch[k].frequency_response(omega), fr[k], rtol=1e-10, atol=1e-14)
+        assert_allclose(np.sort(np.abs(batch.poles()[k])),
+                        np.sort(np.abs(np.linalg.eigvals(single.inverse_model().A))), rtol=1e-8, atol=1e-8)
+
+
+def spacecraft_uncertain(appendages, uncertain):
+    data = spacecraft(appendages).model_dump()
+    data["uncertain"] = uncertain
+    return satdyn.Spacecraft.model_validate(data)
+
+
+def test_uncertain_mode_shapes_at_a_port_are_sampled():
+    from satdyn.errors import ModelError
+    from satdyn.uncertain import uncertain_model
+
+    nominal = flexible(BEAM, [rigid_tip()], n_modes=6)["ports"][0]["shapes"][1][0]
+    sc = spacecraft_uncertain([{"name": "Beam", "anchor": [1.0, 0.5, 0.0],
+                                "body": flexible(BEAM, [rigid_tip()], n_modes=6)}],
+                              {"appendages[0].body.ports[0].shapes[1][0]":
+                               {"name": "psi", "nominal": nominal, "percentage": 20}})
+    assert abs(nominal) > 0.1
+    um = uncertain_model(sc)
+    batch = um.batch(np.array([[nominal * 0.8], [nominal], [nominal * 1.2]]))
+    assert_allclose(batch[1].frequency_response([2.0]), um.nominal.frequency_response([2.0]), rtol=1e-12)
+    assert not np.allclose(batch[0].frequency_response([2.0]), batch[2].frequency_response([2.0]))
+    with pytest.raises(ModelError, match="LFT models of flexible bodies with ports are not available"):
+        from satdyn.uncertain.lft import uncertain_system
+        uncertain_system(um)
+
+
+def test_minimal_realisation_keeps_the_poles():
+    model = satdyn.build_model(_tip_spacecraft())
+    full = model.inverse_model()
+    minimal = model.inverse_model(minimal=True)
+    assert minimal.nstates <= full.nstates
+    omega = np.array([0.7, 5.0, 40.0])
+    assert_allclose(minimal.frequency_response(omega).frdata, full.frequency_response(omega).frdata, rtol=1e-7,
+                    atol=1e-12)
+    assert_allclose(model.frequency_response(omega), full.frequency_response(omega).frdata, rtol=1e-9,
+                    atol=1e-14)

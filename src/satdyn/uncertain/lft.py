@@ -182,6 +182,9 @@ def _point(umodel, topology, data, placed, mass_props) -> Lft:
 def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
     """The direct model's LFT at the model's reference point, and the mass properties' LFTs."""
     topology, data = symbolic_data(umodel)
+    if topology.n_ports:
+        raise ModelError("LFT models of flexible bodies with ports are not available; the sampled analyses "
+                         "(batch, sigma envelope, mode ranges, Monte Carlo) handle them")
     placed = lft_tree(topology, data)
     props = mass_properties_lft(topology, data, placed)
     return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed), props
