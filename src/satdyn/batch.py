@@ -346,7 +346,9 @@ class ModelBatch:
         tree = FlatTree(topology=self.tree.topology, **{
             name: take(getattr(self.tree, name)) for name in
             ("rotation", "anchor", "mass", "cg", "inertia", "joint_axis", "mode_participation", "omega",
-             "zeta", "spinner_momentum", "port_point", "port_shapes", "port_flexibility")})
+             "zeta", "spinner_momentum")}, **{
+            name: take(getattr(self.tree, name)) for name in ("port_point", "port_shapes", "port_flexibility")
+            if self.tree.topology.n_ports})
         from .core.assembly import MassProperties, StructuredModel
 
         props = MassProperties(float(take(self._props.mass)), take(self._props.cg), take(self._props.inertia))
