@@ -545,6 +545,13 @@ def render_summary(model, source: str, minimal: bool = False) -> str:
     out.append(f"Channels ({len(model.channels)}): inputs accelerations, outputs forces (direct model)")
     out += [f"  {i + 1:3d}  {label}" for i, label in enumerate(model.channels)]
     out.append("")
+    top = model.tree.topology
+    if top.n_ports:
+        out.append(f"Ports ({top.n_ports}): outputs of Model.inverse_model(points=[...]) and of 'satdyn export'")
+        out += [f"  {i + 1:3d}  {path.split('/', 1)[-1]}" for i, path in enumerate(top.port_paths)]
+        out.append(f"  {s.n_internal} internal channels (modes of the bodies with ports, residual flexibility) "
+                   "are states, condensed exactly (docs/flexible-trees.md)")
+        out.append("")
     kind = "minimal realisation" if minimal else "realisation"
     composition = (f"{len(s.omega)} cantilevered modes, {len(s.gyro_momentum)} spinning tops")
     if not dense:

@@ -8,6 +8,11 @@ The JSON document is a stable format (``"format": "satdyn-model-1"``)::
      "direct":  {"A": [[...]], "B": [[...]], "C": [[...]], "D": [[...]]},
      "inverse": {"A": ..., "B": ..., "C": ..., "D": ...}}
 
+A spacecraft whose flexible bodies have ports adds ``"point_outputs"``: the
+inverse model with, after the channels, the accelerations of every port and
+the hub's rate and attitude (``satdyn.outputs``), ``{"outputs": [labels],
+"A": ..., "B": ..., "C": ..., "D": ...}`` (inputs: the forces of ``channels``).
+
 Matrices are nested lists of rows (an empty ``A`` is ``[]``); the inputs and
 outputs of both models follow ``channels`` (direct: accelerations in, forces
 out; inverse: forces in, accelerations out). Keys may be added in later
@@ -53,7 +58,24 @@ def model_dict(model: Model, minimal: bool = False) -> dict:
         "channels": list(model.channels),
         "direct": {k: v.tolist() for k, v in direct.items()},
         "inverse": {k: v.tolist() for k, v in inverse.items()},
-    }
+    } | _points_json(model, minimal)
+
+
+def _point_outputs(model: Model, minimal: bool):
+    """(labels, matrices) of the inverse model with every port and the hub attitude, or None."""
+    ports = model.tree.topology.port_paths
+    if not ports:
+        return None
+    sys = model.inverse_model(minimal=minimal, points=[p.split("/", 1)[-1] for p in ports], attitude=True)
+    return list(sys.output_labels_sdt), _matrices(sys)
+
+
+def _points_json(model: Model, minimal: bool) -> dict:
+    points = _point_outputs(model, minimal)
+    if points is None:
+        return {}
+    labels, matrices = points
+    return {"point_outputs": {"outputs": labels, **{k: v.tolist() for k, v in matrices.items()}}}
 
 
 def write_model(model: Model, path: str | Path, minimal: bool = False) -> Path:
@@ -93,9 +115,11 @@ def write_model(model: Model, path: str | Path, minimal: bool = False) -> Path:
         import scipy.io
 
         channels = matlab_cell(model.channels)
+        points = _point_outputs(model, minimal)
+        extra = {} if points is None else {"point_outputs": {**points[1], "outputs": matlab_cell(points[0])}}
         scipy.io.savemat(
             path,
-            {"direct": direct, "inverse": inverse, "channels": channels,
+            {"direct": direct, "inverse": inverse, "channels": channels, **extra,
              **{k: (np.asarray(v).reshape(-1, 1) if k in ("total_cg", "reference_point") else v)
                 for k, v in common.items()}},
             oned_as="column",

@@ -212,7 +212,10 @@ class Model:
             from .outputs import inverse_with_outputs
 
             sys = inverse_with_outputs(self, points, attitude)
-            return _minimal(sys) if minimal else sys
+            if minimal:
+                labels, sys = sys.output_labels_sdt, _minimal(sys)
+                sys.output_labels_sdt = labels
+            return sys
         sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
                          outputs=list(self.acceleration_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_inverse")
