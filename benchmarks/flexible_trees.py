@@ -71,27 +71,27 @@ def best(fn, repeat: int):
     return min(times), times, out
 
 
-def run(quick: bool) -> dict:
+def run(quick: bool, sizes=None, configurations=None) -> dict:
     sys.setrecursionlimit(20_000)   # descriptions 1,000 bodies deep are walked recursively
     omega = np.logspace(0, 3, 20)
     results = {"machine": {"python": platform.python_version(), "numpy": np.__version__,
                            "cpus": os.cpu_count(), "load": os.getloadavg()}, "chain": [], "arm": {}}
-    sizes = (10, 100) if quick else (100, 1000)
+    sizes = sizes or ((10, 100) if quick else (100, 1000))
     for n in sizes:
         sc = chain(n)
         repeat = 3 if n <= 100 else 1
         t_build, runs, model = best(lambda: satdyn.build_model(sc), repeat)
-        t_sv, _, sv = best(lambda: model.singular_values(omega), repeat)
+        t_sv = best(lambda: model.singular_values(omega), repeat)[0] if n <= 100 else float("nan")
         row = {"links": n, "modes": 5 * n, "build_s": t_build, "build_runs_s": runs, "sigma_s": t_sv,
                "internal_channels": model.structure.n_internal}
         results["chain"].append(row)
         print(f"chain of {n:5d} links: build {t_build:8.3f} s (runs {', '.join(f'{r:.3f}' for r in runs)}), "
               f"sigma at 20 frequencies {t_sv:8.3f} s", flush=True)
-    a, b = results["chain"]
+    a, b = results["chain"][0], results["chain"][-1]
     results["chain_ratio"] = b["build_s"] / a["build_s"]
     print(f"build time ratio {b['links']} / {a['links']} links: x{results['chain_ratio']:.1f} (target x12)")
 
-    k = 1000 if quick else 10_000
+    k = configurations or (1000 if quick else 10_000)
     arm = chain(6, n_modes=3, joint=True)
     angles = np.random.default_rng(0).uniform(-90, 90, (k, 6))
     t_batch, _, batch = best(lambda: satdyn.build_batch(arm, joint_angles=angles), 1)
@@ -111,7 +111,9 @@ def run(quick: bool) -> dict:
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--sizes", type=int, nargs="+", help="chain lengths (default 100 1000)")
+    parser.add_argument("--configurations", type=int, help="arm configurations (default 10000)")
     parser.add_argument("-o", "--output", default=str(ROOT / "benchmarks" / "flexible_trees.json"))
     args = parser.parse_args()
-    out = run(args.quick)
+    out = run(args.quick, args.sizes, args.configurations)
     Path(args.output).write_text(json.dumps(out, indent=1) + "\n")

@@ -18,7 +18,7 @@ the body's own equations are
     W_P = D_P x_P'' + L_P^T eta'' - sum_k tau_{Ck P}^T W_Ck
     eta'' + 2 zeta omega eta' + omega^2 eta = -L_P x_P'' + sum_k Psi_k^T W_Ck    (2)
 
-(W_Ck: the wrench the appendages at C_k apply on them, at C_k). satdyn does
+(W_Ck: the wrench the appendages carried at C_k apply on the body, at C_k). satdyn does
 not invert the C channels body by body as a TITOP chain would: it keeps the
 modal coordinates eta of every body that has ports as *internal channels*
 of the tree, next to the hub's twist and the joint accelerations, with their
