@@ -176,15 +176,28 @@ class PortedModel:
         return d[..., :n, :n] - d[..., :n, n:] @ np.linalg.solve(d[..., n:, n:], d[..., n:, :n])
 
     def at(self, point) -> PortedModel:
-        """The same model written at another point of R_b (eq. 2.1 on the hub channels)."""
+        """The same model written at another point of R_b (eq. 2.1 on the hub channels).
+
+        ``u_old = t u_new`` with t the identity but for ``t[:3, 3:6] = (*(R_new - R_old))``;
+        applied to the three columns it changes, so that moving costs O(channels^2).
+        """
         point = np.broadcast_to(np.asarray(point, dtype=float), self.batch_shape + (3,))
-        n = self.extended.size
-        t = np.broadcast_to(np.eye(n), self.batch_shape + (n, n)).copy()
-        t[..., :3, 3:6] = skew(point - self.point)
-        return replace(self, extended=self.extended.transformed(t, np.array(point)),
-                       jacobians=self.jacobians @ t[..., None, :, :],
+        lever = skew(point - self.point)
+
+        def right_batched(x, extra):
+            lv = lever.reshape(lever.shape[:-2] + (1,) * extra + lever.shape[-2:])
+            x = x.copy()
+            x[..., 3:6] += x[..., :3] @ lv
+            return x
+
+        e = self.extended
+        k = right_batched(e.mass_matrix, 0)
+        k = np.swapaxes(right_batched(np.swapaxes(k, -1, -2), 0), -1, -2)
+        extended = replace(e, point=np.array(point), mass_matrix=k, modal_inputs=right_batched(e.modal_inputs, 0),
+                           gyro_inputs=right_batched(e.gyro_inputs, 0))
+        return replace(self, extended=extended, jacobians=right_batched(self.jacobians, 1),
                        port_jacobians=None if self.port_jacobians is None
-                       else self.port_jacobians @ t[..., None, :, :])
+                       else right_batched(self.port_jacobians, 1))
 
 
 # --------------------------------------------------------------------------- assembly
