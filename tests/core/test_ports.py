@@ -367,3 +367,17 @@ def test_minimal_realisation_keeps_the_poles():
                     atol=1e-12)
     assert_allclose(model.frequency_response(omega), full.frequency_response(omega).frdata, rtol=1e-9,
                     atol=1e-14)
+
+
+def test_point_of_a_rigid_hub_follows_rigid_kinematics(examples):
+    """a_Q = a_O + dw x OQ on a spacecraft without ports (Spacecraft1), at any frequency."""
+    model = satdyn.build_model(satdyn.load(examples / "Spacecraft1.yaml"), at="O")
+    q = np.array([1.0, 2.0, 0.5])
+    sys = model.inverse_model(points=[("Platform", q)], attitude=True)
+    n = len(model.channels)
+    for s in (0.3j, 4.0j):
+        out = sys(s)
+        expected = out[:3] + np.cross(out[3:6].T, q).T
+        assert_allclose(out[n:n + 3], expected, atol=1e-12 * np.abs(expected).max())
+        assert_allclose(out[n + 3:n + 6], out[3:6], atol=1e-14)
+        assert_allclose(out[-3:], out[3:6] / s**2, atol=1e-12 * np.abs(out[3:6] / s**2).max())
