@@ -33,7 +33,7 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 __all__ = ["INTEGRATOR", "Lft", "constant", "parameter", "integrator", "hstack", "vstack", "block_diag",
-           "combination"]
+           "combination", "feedback"]
 
 #: Name of the block of integrators 1/s.
 INTEGRATOR = "1/s"
@@ -63,12 +63,12 @@ class Lft:
     __array_ufunc__ = None  # ndarray @ Lft and ndarray + Lft defer to the Lft's reflected operators
 
     def __init__(self, a, b, c, d, blocks: Sequence[tuple[str, int]] = ()):
-        self.d = np.atleast_2d(np.asarray(d, dtype=float))
+        self.d = np.atleast_2d(_array(d))
         p, q = self.d.shape
         r = sum(n for _, n in blocks)
-        self.a = np.asarray(a, dtype=float).reshape(r, r)
-        self.b = np.asarray(b, dtype=float).reshape(r, q)
-        self.c = np.asarray(c, dtype=float).reshape(p, r)
+        self.a = _array(a).reshape(r, r)
+        self.b = _array(b).reshape(r, q)
+        self.c = _array(c).reshape(p, r)
         self.blocks = tuple((str(k), int(n)) for k, n in blocks if n)
         names = [k for k, _ in self.blocks]
         if len(set(names)) != len(names):
@@ -188,8 +188,9 @@ class Lft:
     def close(self, values: dict[str, object]) -> Lft:
         """Substitute values for some blocks: the LFT of the blocks left.
 
-        ``values`` maps block names to scalars (normalised values). Blocks not
-        named stay.
+        ``values`` maps block names to scalars (normalised values, real or
+        complex: the block is that scalar times the identity) or to square
+        matrices of the block's size. Blocks not named stay.
         """
         sl = self.slices()
         fixed = [k for k in self.names if k in values]
@@ -198,10 +199,10 @@ class Lft:
         keep = [k for k in self.names if k not in values]
         i_f = _indices(sl, fixed)
         i_k = _indices(sl, keep)
-        delta = np.concatenate([np.full(self.count(k), float(values[k])) for k in fixed])
+        delta = _block_matrix([(values[k], self.count(k)) for k in fixed])
         a_ff = self.a[np.ix_(i_f, i_f)]
         # w_f = Delta_f z_f;  z_f = A_ff w_f + A_fk w_k + B_f u  ->  w_f = (1 - Delta_f A_ff)^-1 Delta_f (...)
-        g = np.linalg.solve(np.eye(len(i_f)) - delta[:, None] * a_ff, np.diag(delta))
+        g = np.linalg.solve(np.eye(len(i_f)) - delta @ a_ff, delta)
         a_kf, a_fk = self.a[np.ix_(i_k, i_f)], self.a[np.ix_(i_f, i_k)]
         c_f = self.c[:, i_f]
         a = self.a[np.ix_(i_k, i_k)] + a_kf @ g @ a_fk
@@ -241,10 +242,15 @@ class Lft:
 
     # ------------------------------------------------------------------ reduction
 
-    def reduced(self, tol: float = 1e-10) -> Lft:
-        """An equal LFT with fewer repetitions: structured controllability then observability."""
-        out = _reduce_reachable(_balanced(self), tol)
-        out = _reduce_reachable(_balanced(out.T), tol).T
+    def reduced(self, tol: float = 1e-10, keep: Sequence[str] = ()) -> Lft:
+        """An equal LFT with fewer repetitions: structured controllability then observability.
+
+        The blocks named in ``keep`` (full blocks, which no change of basis
+        commutes with) are left as they are, as the integrator is.
+        """
+        keep = (INTEGRATOR, *keep)
+        out = _reduce_reachable(_balanced(self, keep=keep), tol, keep)
+        out = _reduce_reachable(_balanced(out.T, keep=keep), tol, keep).T
         return out
 
 
@@ -323,11 +329,58 @@ def combination(base, terms: Iterable[tuple[Lft, np.ndarray]]) -> Lft:
     return out
 
 
+def feedback(g: Lft, h: Lft, sign: float = -1.0) -> Lft:
+    """The closed loop ``y = g (r + sign h y)``: ``(1 - sign g h)^-1 g``, each LFT once.
+
+    Forming ``(1 - sign g h).inv() @ g`` would hold g's blocks twice (its
+    states too, unobservable but still there); the loop is closed here on the
+    channels directly, so the repetition counts are those of g plus those of h.
+    """
+    if g.shape[::-1] != h.shape:
+        raise ValueError(f"feedback of shapes {g.shape} and {h.shape}: h must be {g.shape[1]}x{g.shape[0]}")
+    s = float(sign)
+    ag, bg, cg, dg = g.a, g.b, g.c, g.d
+    ah, bh, ch, dh = h.a, h.b, h.c, h.d
+    loop = np.eye(g.shape[1]) - s * dh @ dg
+    if np.linalg.cond(loop) > 1e12:
+        raise ValueError("the feedback loop is not well posed: 1 - sign D_h D_g is singular")
+    e = np.linalg.inv(loop)
+    cg_closed = cg + s * dg @ e @ dh @ cg
+    a = np.block([[ag + s * bg @ e @ dh @ cg, s * bg @ e @ ch],
+                  [bh @ cg_closed, ah + s * bh @ dg @ e @ ch]])
+    b = np.vstack([bg @ e, bh @ dg @ e])
+    c = np.hstack([cg_closed, s * dg @ e @ ch])
+    return _merge(a, b, c, dg @ e, g.blocks, h.blocks)
+
+
 # ---------------------------------------------------------------------- internals
 
 
+def _array(x) -> np.ndarray:
+    """A float array, or a complex one where the entries are complex."""
+    x = np.asarray(x)
+    return x.astype(complex if np.iscomplexobj(x) else float)
+
+
+def _block_matrix(parts) -> np.ndarray:
+    """diag of (value, n): a scalar times 1_n, or an n x n matrix."""
+    n = sum(k for _, k in parts)
+    values = [np.asarray(v) for v, _ in parts]
+    out = np.zeros((n, n), dtype=complex if any(np.iscomplexobj(v) for v in values) else float)
+    i = 0
+    for v, k in zip(values, (k for _, k in parts)):
+        if v.ndim == 0:
+            out[i:i + k, i:i + k] = v * np.eye(k)
+        elif v.shape == (k, k):
+            out[i:i + k, i:i + k] = v
+        else:
+            raise ValueError(f"a block of size {k} takes a scalar or a {k}x{k} matrix; got shape {v.shape}")
+        i += k
+    return out
+
+
 def _diag(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    out = np.zeros((x.shape[0] + y.shape[0], x.shape[1] + y.shape[1]))
+    out = np.zeros((x.shape[0] + y.shape[0], x.shape[1] + y.shape[1]), dtype=np.result_type(x, y))
     out[:x.shape[0], :x.shape[1]] = x
     out[x.shape[0]:, x.shape[1]:] = y
     return out
@@ -370,7 +423,7 @@ def _canonical(a, b, c, d, segments) -> Lft:
     return Lft(a[np.ix_(perm, perm)], b[perm], c[:, perm], d, blocks)
 
 
-def _balanced(f: Lft, sweeps: int = 3) -> Lft:
+def _balanced(f: Lft, sweeps: int = 3, keep: Sequence[str] = ()) -> Lft:
     """The same LFT with each Delta channel scaled so that its row and column have equal norms.
 
     Scaling channel i by x_i (w_i -> x_i w_i, z_i -> x_i z_i) commutes with
@@ -380,11 +433,14 @@ def _balanced(f: Lft, sweeps: int = 3) -> Lft:
     if f.is_constant:
         return f
     a, b, c = f.a.copy(), f.b.copy(), f.c.copy()
+    sl = f.slices()
+    fixed = _indices(sl, [k for k in f.names if k in keep and k != INTEGRATOR])
     for _ in range(sweeps):
-        rows = np.sqrt(np.sum(a * a, axis=1) + np.sum(b * b, axis=1))
-        cols = np.sqrt(np.sum(a * a, axis=0) + np.sum(c * c, axis=0))
+        rows = np.sqrt(np.sum(np.abs(a) ** 2, axis=1) + np.sum(np.abs(b) ** 2, axis=1))
+        cols = np.sqrt(np.sum(np.abs(a) ** 2, axis=0) + np.sum(np.abs(c) ** 2, axis=0))
         x = np.where((rows > 0) & (cols > 0), np.sqrt(cols / np.where(rows > 0, rows, 1.0)), 1.0)
         x = 2.0 ** np.round(np.log2(x))   # powers of 2: no rounding error
+        x[fixed] = 1.0                       # a full block takes no channel scaling
         a = a * x[:, None] / x[None, :]
         b = b * x[:, None]
         c = c / x[None, :]
@@ -393,24 +449,26 @@ def _balanced(f: Lft, sweeps: int = 3) -> Lft:
 
 def _orth(x: np.ndarray, tol: float) -> np.ndarray:
     if x.size == 0:
-        return np.zeros((x.shape[0], 0))
+        return np.zeros((x.shape[0], 0), dtype=x.dtype)
     u, s, _ = np.linalg.svd(x, full_matrices=False)
     return u[:, s > tol]
 
 
-def _reduce_reachable(f: Lft, tol: float) -> Lft:
+def _reduce_reachable(f: Lft, tol: float, keep: Sequence[str] = (INTEGRATOR,)) -> Lft:
     """Restrict to the smallest block-structured subspace containing range(B) and invariant under A."""
     if f.is_constant:
         return f
     sl = f.slices()
     scale = max(np.abs(np.hstack([f.a, f.b])).max(initial=0.0), 1.0)
     cut = tol * scale
-    bases = {k: (np.eye(n) if k == INTEGRATOR else _orth(f.b[sl[k]], cut)) for k, n in f.blocks}
+    bases = {k: (np.eye(n) if k in keep else _orth(f.b[sl[k]], cut)) for k, n in f.blocks}
     while True:
         t = _block_basis(f, bases)
         image = f.a @ t
         grown = False
         for k in f.names:
+            if k in keep:
+                continue
             q = _orth(np.hstack([bases[k], image[sl[k]]]), cut)
             if q.shape[1] > bases[k].shape[1]:
                 grown = True
@@ -419,13 +477,13 @@ def _reduce_reachable(f: Lft, tol: float) -> Lft:
             break
     t = _block_basis(f, bases)
     blocks = [(k, bases[k].shape[1]) for k in f.names]
-    return Lft(t.T @ f.a @ t, t.T @ f.b, f.c @ t, f.d, blocks)
+    return Lft(t.conj().T @ f.a @ t, t.conj().T @ f.b, f.c @ t, f.d, blocks)
 
 
 def _block_basis(f: Lft, bases: dict[str, np.ndarray]) -> np.ndarray:
     sl = f.slices()
     cols = sum(q.shape[1] for q in bases.values())
-    t = np.zeros((f.order, cols))
+    t = np.zeros((f.order, cols), dtype=np.result_type(*bases.values()) if bases else float)
     j = 0
     for k in f.names:
         q = bases[k]

@@ -13,9 +13,6 @@ by the structured reduction of :meth:`satdyn.core.lft.Lft.reduced`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
-import control
 import numpy as np
 
 from ..batch import _assign
@@ -23,127 +20,9 @@ from ..core.lft import INTEGRATOR, Lft, constant
 from ..core.lft_assembly import SymbolicData, direct_lft, lft_tree, mass_properties_lft
 from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
-from ..errors import ModelError
-from .parameters import as_values
+from .system import UncertainMatrix, UncertainSystem
 
 __all__ = ["UncertainSystem", "UncertainMatrix", "uncertain_system", "uncertain_mass_properties"]
-
-
-class _Uncertain:
-    """What uncertain matrices and systems share: the LFT and its parameters."""
-
-    lft: Lft
-    parameters: tuple
-
-    @property
-    def counts(self) -> dict[str, int]:
-        """Repetition count r_k of each parameter (0: the result does not depend on it)."""
-        return {p.name: self.lft.count(p.name) for p in self.parameters}
-
-    def describe(self) -> list[str]:
-        """The uncertainty blocks, one line each, as MATLAB lists them."""
-        return [f"{p.describe()}, {self.counts[p.name]} occurrence" + ("s" if self.counts[p.name] != 1 else "")
-                for p in self.parameters]
-
-    def _deltas(self, values=None, normalised=None) -> dict[str, float]:
-        if values is not None and normalised is not None:
-            raise ValueError("give values or normalised values, not both")
-        if normalised is not None:
-            d = as_values(self.parameters, normalised, defaults=[0.0] * len(self.parameters))
-        else:
-            v = as_values(self.parameters, {} if values is None else values)
-            d = [p.normalise(x) for p, x in zip(self.parameters, v)]
-        if np.ndim(d) != 1:
-            raise ModelError(f"give one set of parameter values; got shape {np.shape(d)}")
-        return {p.name: float(x) for p, x in zip(self.parameters, np.reshape(d, -1))}
-
-
-@dataclass(frozen=True, eq=False)
-class UncertainMatrix(_Uncertain):
-    """A matrix that depends on the uncertain parameters (MATLAB's ``umat``)."""
-
-    lft: Lft
-    parameters: tuple
-
-    @property
-    def nominal(self) -> np.ndarray:
-        return self.lft.d.copy()
-
-    def evaluate(self, values=None, *, normalised=None) -> np.ndarray:
-        """The matrix at parameter values (a mapping or an array; missing ones nominal)."""
-        return self.lft.evaluate(self._deltas(values, normalised))
-
-
-@dataclass(frozen=True, eq=False)
-class UncertainSystem(_Uncertain):
-    """A state-space model that depends on the uncertain parameters (MATLAB's ``uss``).
-
-    Attributes
-    ----------
-    lft : Lft
-        Over the integrator block ``1/s`` and one block per parameter.
-    parameters : tuple of Parameter
-    inputs, outputs : tuple of str
-        Signal names of the model's inputs and outputs.
-    channels : tuple of str
-        SDT's channel labels.
-    name : str
-    """
-
-    lft: Lft
-    parameters: tuple
-    inputs: tuple
-    outputs: tuple
-    channels: tuple
-    name: str
-
-    @property
-    def n_states(self) -> int:
-        return self.lft.count(INTEGRATOR)
-
-    def close(self, values=None, *, normalised=None) -> control.StateSpace:
-        """The model at parameter values (a mapping name -> value or an array; missing ones nominal).
-
-        ``normalised`` gives the normalised values d instead.
-        """
-        a, b, c, d = self.lft.close(self._deltas(values, normalised)).state_space()
-        return control.ss(a, b, c, d, inputs=list(self.inputs), outputs=list(self.outputs), name=self.name)
-
-    @property
-    def nominal(self) -> control.StateSpace:
-        return self.close()
-
-    def delta_names(self) -> tuple[list[str], list[str]]:
-        """Names of M's Delta channels: outputs ``<param>_z<i>`` and inputs ``<param>_w<i>``."""
-        z, w = [], []
-        for p in self.parameters:
-            z += [f"{p.name}_z{i + 1}" for i in range(self.counts[p.name])]
-            w += [f"{p.name}_w{i + 1}" for i in range(self.counts[p.name])]
-        return z, w
-
-    def generalized_plant(self) -> control.StateSpace:
-        """M, with ``F_u(M, Delta) = model``: Delta channels first, then the model's inputs and outputs.
-
-        M's states are the integrator block; its first ``sum(r_k)`` inputs
-        ``w = Delta z`` and outputs ``z`` are the parameters', in the order of
-        :attr:`parameters`.
-        """
-        f = self.lft
-        sl = f.slices()
-        s = sl.get(INTEGRATOR, slice(0, 0))
-        order = [sl[p.name] for p in self.parameters if p.name in sl]
-        k = np.concatenate([np.arange(x.start, x.stop) for x in order]) if order else np.zeros(0, int)
-        a = f.a[s, s]
-        b = np.hstack([f.a[s][:, k], f.b[s]])
-        c = np.vstack([f.a[k][:, s], f.c[:, s]])
-        d = np.block([[f.a[np.ix_(k, k)], f.b[k]], [f.c[:, k], f.d]])
-        z, w = self.delta_names()
-        return control.ss(a, b, c, d, inputs=w + list(self.inputs), outputs=z + list(self.outputs),
-                          name=f"{self.name}_M")
-
-    def __repr__(self) -> str:
-        counts = ", ".join(f"{k} x{v}" for k, v in self.counts.items())
-        return f"<UncertainSystem {self.name!r}: {self.n_states} states, blocks {counts}>"
 
 
 # ---------------------------------------------------------------------- building

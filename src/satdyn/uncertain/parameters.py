@@ -23,12 +23,13 @@ import numpy as np
 from ..core import lft
 from ..description.uncertain import UncertainReal
 from ..errors import ModelError
+from .arithmetic import Arithmetic
 
 __all__ = ["Parameter", "parameters_of", "as_values", "random_values", "grid_values", "vertex_values"]
 
 
 @dataclass(frozen=True)
-class Parameter:
+class Parameter(Arithmetic):
     """One uncertain parameter and the fields of the description it sets.
 
     Attributes
@@ -43,6 +44,7 @@ class Parameter:
     spec: UncertainReal
     paths: tuple[str, ...]
     angle: bool = False
+    kind = "real"
 
     @property
     def name(self) -> str:
