@@ -1,6 +1,12 @@
-"""Robust analysis: the structured singular value mu, robust stability margins, worst-case gains."""
+"""Robust analysis: the structured singular value mu, robust stability margins, worst-case gains.
+
+MATLAB's names are aliases: :func:`mussv`, :func:`robstab`, :func:`wcgain`.
+"""
 
 from .blocks import Block, Structure, structure
+from .margins import RobustStabilityResult, all_pass_system, robstab, robust_stability
 from .mu import MuResult, mussv, structured_singular_value
+from .reports import mu_plot
 
-__all__ = ["Block", "Structure", "structure", "MuResult", "structured_singular_value", "mussv"]
+__all__ = ["Block", "Structure", "structure", "MuResult", "structured_singular_value", "mussv",
+           "RobustStabilityResult", "robust_stability", "robstab", "all_pass_system", "mu_plot"]

@@ -85,7 +85,8 @@ class MuResult:
         return self.upper, self.lower
 
 
-def structured_singular_value(m, blocks, *, rtol: float = 1e-4, starts: int = 4, seed=0) -> MuResult:
+def structured_singular_value(m, blocks, *, rtol: float = 1e-4, starts: int = 4, seed=0,
+                              lmi: bool = True) -> MuResult:
     """Upper and lower bounds on the structured singular value mu(M) (MATLAB's ``mussv``).
 
     Parameters
@@ -104,6 +105,9 @@ def structured_singular_value(m, blocks, *, rtol: float = 1e-4, starts: int = 4,
         the power iteration's).
     seed : int or None
         Seed of those starting points.
+    lmi : bool
+        ``False`` stops at AB13MD's bound (faster, more conservative with
+        repeated scalars).
 
     Returns
     -------
@@ -128,7 +132,7 @@ def structured_singular_value(m, blocks, *, rtol: float = 1e-4, starts: int = 4,
         return MuResult(0.0, 0.0, np.zeros(m.shape[::-1], complex), 1.0, np.eye(n), zero, "zero", struct)
     mn = msq / scale
     low, delta_n = lower_bound(mn, struct, starts=starts, seed=seed)
-    up, d, g, method = upper_bound(mn, struct, lower=low, rtol=rtol)
+    up, d, g, method = upper_bound(mn, struct, lower=low, rtol=rtol if lmi else np.inf)
     up = max(up, low)  # equal up to rounding where the bound is tight
     if low > 0:
         delta = delta_n / scale
@@ -145,31 +149,46 @@ mussv = structured_singular_value
 # ---------------------------------------------------------------------- upper bound
 
 
-def upper_bound(m: np.ndarray, struct: Structure, lower: float = 0.0, rtol: float = 1e-4):
+def upper_bound(m: np.ndarray, struct: Structure, lower: float = 0.0, rtol: float = 1e-4, hint: float = 0.0,
+                target: float = 0.0):
     """The D/G upper bound of padded M (``||M|| = 1``): (beta, D, G, method).
 
     AB13MD first; the LMI bisection where AB13MD's structure is larger than
     the given one (repeated scalars) or where AB13MD leaves a gap to the lower
-    bound (its optimisation can stop short of the D/G bound).
+    bound (its optimisation can stop short of the D/G bound). ``hint`` in
+    (0, 1) starts the bisection at ``hint`` times AB13MD's bound (halving it
+    while that is still a bound): fewer steps where the bound is near
+    AB13MD's. Whatever the bracket, the bound returned is certified by its
+    scalings. The bisection stops once the bound is below ``target``.
     """
     fast = _ab13md(m, struct)
     hi, d_hi, g_hi = fast if fast is not None else (np.linalg.norm(m, 2), np.eye(m.shape[0]),
                                                        np.zeros(m.shape))
     lo = max(lower, 0.0)
-    if hi <= lo * (1 + rtol) or hi < FLOOR:
+    if hi <= lo * (1 + rtol) or hi < FLOOR or not np.isfinite(rtol):
         return hi, d_hi, g_hi, "ab13md"
-    problem = _LmiProblem(m, struct)
+    problem = _LmiProblem.of(struct)
     method = "ab13md"
-    for _ in range(60):
-        if hi - lo <= rtol * hi or hi < FLOOR:
-            break
-        beta = 0.5 * (lo + hi) if lo > 0.1 * hi else np.sqrt(max(lo, 1e-3 * hi) * hi)
-        sol = problem.solve(beta)
+
+    def attempt(beta):
+        nonlocal hi, d_hi, g_hi, method
+        sol = problem.solve(m, beta)
         cert = certified_beta(m, *sol) if sol is not None else np.inf
-        if cert > beta * (1 + 1e-9):   # infeasible (or only within the solver's tolerance)
-            lo = beta
         if cert < hi:
             hi, (d_hi, g_hi), method = cert, sol, "lmi"
+        return cert <= beta * (1 + 1e-9)
+
+    if hint > 0:
+        trial = max(lo, hint * hi)
+        while trial > FLOOR and hi > target and attempt(trial):
+            trial = max(lo, 0.1 * trial) if trial > lo else 0.0
+        lo = max(lo, trial)
+    for _ in range(60):
+        if hi - lo <= rtol * hi or hi < FLOOR or hi <= target:
+            break
+        beta = 0.5 * (lo + hi) if lo > 0.1 * hi else np.sqrt(max(lo, 1e-3 * hi) * hi)
+        if not attempt(beta):
+            lo = beta
     return hi, d_hi, g_hi, method
 
 
@@ -212,40 +231,62 @@ def _ab13md(m: np.ndarray, struct: Structure):
 
 
 class _LmiProblem:
-    """The feasibility problem of the D/G inequality at a given beta, built once for M."""
+    """The D/G inequality at given M and beta, as a parametrised semidefinite program.
 
-    def __init__(self, m: np.ndarray, struct: Structure):
+    By a Schur complement (D > 0) the inequality is
+
+        [[j (G M - M^H G) - beta^2 D,  M^H D],
+         [D M,                         -D  ]]  <=  t 1,
+
+    affine in the parameters M and beta^2 times the variables: cvxpy
+    compiles it once per block structure and re-solves it for each M (each
+    frequency) without compiling again. The smallest t, with trace(D) = n and
+    t >= -1 (the problem is homogeneous), is negative when beta is a bound.
+    """
+
+    _cache: dict = {}
+
+    @classmethod
+    def of(cls, struct: Structure) -> _LmiProblem:
+        if struct not in cls._cache:
+            if len(cls._cache) > 32:
+                cls._cache.clear()
+            cls._cache[struct] = cls(struct)
+        return cls._cache[struct]
+
+    def __init__(self, struct: Structure):
         import cvxpy as cp
 
         self.cp = cp
-        n = m.shape[0]
+        n = struct.size
         d_parts, g_parts = [], []
-        cons = []
         for b, sl in zip(struct.blocks, struct.slices()):
             k = sl.stop - sl.start
             if b.kind == "full":
-                x = cp.Variable(nonneg=True)
-                d_parts.append((sl, x * np.eye(k)))
+                d_parts.append((sl, cp.Variable(nonneg=True) * np.eye(k)))
             else:
-                x = cp.Variable((k, k), hermitian=True)
-                d_parts.append((sl, x))
+                d_parts.append((sl, cp.Variable((k, k), hermitian=True)))
                 if b.kind == "real":
                     g_parts.append((sl, cp.Variable((k, k), hermitian=True)))
         d = _assemble(cp, n, d_parts)
         g = _assemble(cp, n, g_parts)
+        self.m = cp.Parameter((n, n), complex=True)
         self.beta2 = cp.Parameter(nonneg=True)
         t = cp.Variable()
-        mh = m.conj().T
-        lmi = mh @ d @ m + 1j * (g @ m - mh @ g) - self.beta2 * d - t * np.eye(n)
-        cons.append(0.5 * (lmi + lmi.H) << 0)
-        cons.append(0.5 * (d + d.H) >> 1e-6 * np.eye(n))
-        cons.append(cp.real(cp.trace(d)) == n)
-        cons.append(t >= -1.0)   # the problem is homogeneous: t is unbounded below when G can grow
+        m, mh = self.m, self.m.H
+        top = 1j * (g @ m - mh @ g) - self.beta2 * d if g_parts else -self.beta2 * d
+        big = cp.bmat([[top, mh @ d], [d @ m, -d]])
+        cons = [0.5 * (big + big.H) << t * np.eye(2 * n),
+                0.5 * (d + d.H) >> 1e-6 * np.eye(n),
+                cp.real(cp.trace(d)) == n,
+                t >= -1.0]
         self.d, self.g, self.t = d, g, t
+        self.has_g = bool(g_parts)
         self.problem = cp.Problem(cp.Minimize(t), cons)
 
-    def solve(self, beta: float):
+    def solve(self, m: np.ndarray, beta: float):
         cp = self.cp
+        self.m.value = np.asarray(m, complex)
         self.beta2.value = beta * beta
         try:
             self.problem.solve(solver=cp.CLARABEL)
@@ -256,8 +297,7 @@ class _LmiProblem:
         if self.t.value >= 0:
             return None
         d = np.asarray(self.d.value, complex)
-        g = np.asarray(self.g.value, complex) if self.g.size and not isinstance(self.g, np.ndarray) else \
-            np.zeros_like(d)
+        g = np.asarray(self.g.value, complex) if self.has_g else np.zeros_like(d)
         d = 0.5 * (d + d.conj().T)
         if np.linalg.eigvalsh(d)[0] <= 0:
             return None
@@ -266,7 +306,7 @@ class _LmiProblem:
 
 def _assemble(cp, n, parts):
     if not parts:
-        return np.zeros((n, n))
+        return cp.Constant(np.zeros((n, n)))
     out = 0
     for sl, x in parts:
         e = np.zeros((n, sl.stop - sl.start))

@@ -81,9 +81,19 @@ class _Uncertain:
     def _full_names(self) -> tuple[str, ...]:
         return tuple(p.name for p in self.parameters if kind_of(p) == "full")
 
-    def reduced(self):
-        """The same uncertain object with the fewest repetitions the structured reduction finds."""
-        return self._new(self.lft.reduced(keep=self._full_names()), self.parameters)
+    def reduced(self, states: bool = True):
+        """The same uncertain object with the fewest repetitions the structured reduction finds.
+
+        ``states`` reduces the integrator block too (a minimal realisation,
+        as python-control's ``minreal``, with the parameter blocks reduced the
+        same way); ``False`` keeps every state.
+        """
+        f = self.lft
+        if states and f.count(INTEGRATOR):   # rename the integrator so that it is reduced like a block
+            f = _reduce_states(f, self._full_names())
+        else:
+            f = f.reduced(keep=self._full_names())
+        return self._new(f, self.parameters, *_names(self))
 
     # ------------------------------------------------------------------ values
 
@@ -231,6 +241,14 @@ class _Uncertain:
     def T(self):
         return self._new(self.lft.T, self.parameters)
 
+    def rename(self, inputs=None, outputs=None, name=None):
+        """The same system with new signal names (and name)."""
+        out = self._new(self.lft, self.parameters, inputs if inputs is not None else getattr(self, "inputs", None),
+                        outputs if outputs is not None else getattr(self, "outputs", None))
+        if name is not None and isinstance(out, UncertainSystem):
+            out.name = name
+        return out
+
     def feedback(self, other=1, sign: float = -1.0):
         """The closed loop ``self / (1 - sign other self)`` (python-control's ``feedback``)."""
         return feedback(self, other, sign)
@@ -335,6 +353,41 @@ class UncertainSystem(_Uncertain):
                                tuple(p for p in self.parameters if p.name not in given), self.inputs,
                                self.outputs, self.channels, self.name)
 
+    def substitute_system(self, name: str, delta) -> UncertainSystem:
+        """The system with an ``ultidyn`` block replaced by a system (values of the others unchanged).
+
+        ``delta`` is the value of the element itself (its bound included): a
+        python-control or uncertain system of the element's shape.
+        """
+        p = self.element(name)
+        if kind_of(p) != "full":
+            raise ModelError(f"{name}: substitute_system takes an ultidyn; {name} is {kind_of(p)}")
+        if self.lft.count(name) != p.size:
+            raise ModelError(f"{name}: appears {self.counts[name]} times; substitute_system takes it once")
+        sl = self.lft.slices()[name]
+        f = self.lft
+        rest = [k for k in f.names if k != name]
+        idx = np.concatenate([np.arange(x.start, x.stop) for x in (f.slices()[k] for k in rest)]) \
+            if rest else np.zeros(0, int)
+        blk = np.arange(sl.start, sl.stop)
+        # the block's channels as the first inputs and outputs of an LFT over the other blocks
+        opened = Lft(f.a[np.ix_(idx, idx)], np.hstack([f.a[np.ix_(idx, blk)], f.b[idx]]),
+                     np.vstack([f.a[np.ix_(blk, idx)], f.c[:, idx]]),
+                     np.block([[f.a[np.ix_(blk, blk)], f.b[blk]], [f.c[:, blk], f.d]]),
+                     [(k, f.count(k)) for k in rest])
+        d = as_uncertain(delta) * (1.0 / p.bound)     # the block is the normalised Delta
+        if d.shape != p.shape:
+            raise ModelError(f"{name}: the system must be {p.shape[0]}x{p.shape[1]}; got {d.shape[0]}x{d.shape[1]}")
+        dpad = np.zeros((p.size, p.shape[0]))
+        dpad[:p.shape[0], :] = np.eye(p.shape[0])
+        right = np.zeros((p.shape[1], p.size))
+        right[:, :p.shape[1]] = np.eye(p.shape[1])
+        h = append(as_uncertain(dpad) @ d @ as_uncertain(right), np.zeros((self.shape[1], self.shape[0])))
+        params = _merge_parameters(tuple(q for q in self.parameters if q.name != name), d.parameters)
+        closed = core.feedback(opened, h.lft, sign=1.0)
+        out = closed[p.size:, p.size:]
+        return UncertainSystem(out, params, self.inputs, self.outputs, self.channels, self.name)
+
     @property
     def nominal(self) -> control.StateSpace:
         """The model at the nominal values (ultidyn blocks at 0)."""
@@ -397,6 +450,15 @@ class UncertainSystem(_Uncertain):
         counts = ", ".join(f"{k} x{v}" for k, v in self.counts.items()) or "none"
         return (f"<UncertainSystem {self.name!r}: {self.n_states} states, {self.shape[0]} outputs, "
                 f"{self.shape[1]} inputs, blocks {counts}>")
+
+
+def _reduce_states(f: Lft, full: tuple) -> Lft:
+    """Structured reduction with the integrator block reduced as well."""
+    # the integrator commutes with any change of state basis: reduce it as a scalar block of another name
+    renamed = Lft(f.a, f.b, f.c, f.d, [(("\0" if k == INTEGRATOR else k), m) for k, m in f.blocks])
+    red = renamed.reduced(keep=full)
+    blocks = [((INTEGRATOR if k == "\0" else k), m) for k, m in red.blocks]
+    return Lft(red.a, red.b, red.c, red.d, blocks)
 
 
 # ---------------------------------------------------------------------- conversions
