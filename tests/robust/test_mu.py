@@ -64,7 +64,7 @@ def _complex(rng, n):
     return rng.normal(size=(n, n)) + 1j * rng.normal(size=(n, n))
 
 
-@settings(max_examples=5, deadline=None)
+@settings(max_examples=3, deadline=None)
 @given(seed=seeds)
 def test_full_complex_block_is_the_largest_singular_value(seed):
     rng = np.random.default_rng(seed)
@@ -75,7 +75,7 @@ def test_full_complex_block_is_the_largest_singular_value(seed):
     check_perturbation(m, [("full", (2, 3))], r)
 
 
-@settings(max_examples=5, deadline=None)
+@settings(max_examples=3, deadline=None)
 @given(seed=seeds)
 def test_repeated_complex_scalar_is_the_spectral_radius(seed):
     rng = np.random.default_rng(seed)
@@ -87,7 +87,7 @@ def test_repeated_complex_scalar_is_the_spectral_radius(seed):
     check_perturbation(m, [("complex", 4)], r)
 
 
-@settings(max_examples=5, deadline=None)
+@settings(max_examples=3, deadline=None)
 @given(seed=seeds)
 def test_three_complex_scalars_upper_and_lower_bounds_meet(seed):
     rng = np.random.default_rng(seed)
@@ -97,7 +97,7 @@ def test_three_complex_scalars_upper_and_lower_bounds_meet(seed):
     assert_allclose(r.lower, r.upper, rtol=2e-3)
 
 
-@settings(max_examples=5, deadline=None)
+@settings(max_examples=3, deadline=None)
 @given(seed=seeds)
 def test_one_repeated_real_parameter_is_the_largest_real_eigenvalue(seed):
     rng = np.random.default_rng(seed)

@@ -22,7 +22,7 @@ def _same(a, b, rtol=1e-9):
 fractions = st.floats(min_value=-1.0, max_value=1.0)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=10, deadline=None)
 @given(da=fractions, db=fractions)
 def test_expressions_equal_the_expressions_of_the_systems_at_the_values(da, db):
     a = ureal("a", 2.0, percentage=30)

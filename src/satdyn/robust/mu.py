@@ -161,6 +161,37 @@ def upper_bound(m: np.ndarray, struct: Structure, lower: float = 0.0, rtol: floa
     AB13MD's. Whatever the bracket, the bound returned is certified by its
     scalings. The bisection stops once the bound is below ``target``.
     """
+    scale = balancing(m, struct)            # S M S^-1 has the same mu; D, G are mapped back to M
+    m = scale[:, None] * m / scale[None, :]
+    beta, d, g, method = _upper_bound(m, struct, lower, rtol, hint, target)
+    return beta, scale[:, None] * d * scale[None, :], scale[:, None] * g * scale[None, :], method
+
+
+def balancing(m: np.ndarray, struct: Structure, sweeps: int = 20) -> np.ndarray:
+    """Positive scalings s, constant on each block, that balance the rows and columns of S M S^-1.
+
+    S commutes with Delta, so mu is unchanged; balanced entries keep AB13MD
+    and the LMI solver well conditioned on badly scaled systems.
+    """
+    s = np.ones(m.shape[0])
+    a = np.abs(m)
+    slices = struct.slices()
+    for _ in range(sweeps):
+        change = 0.0
+        for sl in slices:
+            b = a * s[:, None] / s[None, :]
+            rows = np.linalg.norm(b[sl, :]) - np.linalg.norm(b[sl, sl])
+            cols = np.linalg.norm(b[:, sl]) - np.linalg.norm(b[sl, sl])
+            if rows > 0 and cols > 0:
+                f = np.sqrt(cols / rows)
+                s[sl] *= f
+                change = max(change, abs(np.log(f)))
+        if change < 1e-3:
+            break
+    return s / np.exp(np.mean(np.log(s)))
+
+
+def _upper_bound(m, struct, lower, rtol, hint, target):
     fast = _ab13md(m, struct)
     hi, d_hi, g_hi = fast if fast is not None else (np.linalg.norm(m, 2), np.eye(m.shape[0]),
                                                        np.zeros(m.shape))
@@ -326,6 +357,8 @@ def lower_bound(m: np.ndarray, struct: Structure, starts: int = 4, seed=0) -> tu
     them up to 6 real blocks, 64 random ones beyond): with a real M, real
     parameters often reach mu at a corner, where eigenvalues meet.
     """
+    scale = balancing(m, struct)            # the same eigenvalues of Delta M, better conditioned
+    m = scale[:, None] * m / scale[None, :]
     param = _Parametrisation(struct)
     rng = np.random.default_rng(seed)
     best, best_delta = 0.0, np.zeros_like(m)
