@@ -117,7 +117,7 @@ def structured_singular_value(m, blocks, *, rtol: float = 1e-4, starts: int = 4,
     --------
     >>> import numpy as np
     >>> r = structured_singular_value(np.array([[2.0, 2.0], [-1.0, -1.0]]), [("complex", 1), ("complex", 1)])
-    >>> round(r.upper, 3), round(r.lower, 3)
+    >>> round(float(r.upper), 3), round(float(r.lower), 3)
     (3.0, 3.0)
     """
     struct = structure(blocks)
