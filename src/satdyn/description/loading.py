@@ -22,7 +22,8 @@ from ..core.tree import bulk_allocation
 from ..errors import DescriptionError, Problem
 from . import schema
 from .schema import Spacecraft
-from .uncertain import UncertainReal, extract_uncertain, format_path, inline_uncertain, parse_path, path_problems
+from .uncertain import (UncertainReal, extract_uncertain, format_path, inline_uncertain, parse_path, path_problems,
+                        spread_damping)
 
 __all__ = ["load", "load_with_messages", "LoadResult", "loads", "validate", "dump_yaml",
            "format_path"]
@@ -305,6 +306,7 @@ def _validate(data, *, source=None, node=None, locations=None) -> Spacecraft:
         problems += specs.pop(_PROBLEMS, [])
         raise DescriptionError(problems, source=source) from None
     problems = specs.pop(_PROBLEMS, [])
+    specs = spread_damping(spacecraft, specs)
     problems += [_problem(loc, message, value, source, node, locations)
                  for loc, message, value in path_problems(spacecraft, specs)]
     if problems:

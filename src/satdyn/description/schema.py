@@ -28,6 +28,7 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    PrivateAttr,
     field_validator,
     model_validator,
 )
@@ -65,7 +66,11 @@ class _Frozen(BaseModel):
 
 
 # uncertain.py builds on _Frozen and Real above; Spacecraft below refers to its UncertainReal
-from .uncertain import UncertainReal, format_path, path_problems  # noqa: E402
+from .uncertain import UncertainReal, format_path, path_problems, spread_damping  # noqa: E402
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
 
 
 def _column(value: Any) -> Any:
@@ -172,6 +177,18 @@ class Modes(_Frozen):
     L_P = L_A tau_AP. Its columns are the translations then the rotations
     (sqrt(kg), sqrt(kg) m). Any number of modes N >= 1 (truncated modal data
     are normal).
+
+    The frequencies are given in rad/s (``frequencies``) or in Hz
+    (``frequencies_hz``, as finite-element reports give them), not both; the
+    validated object holds them in rad/s. ``damping`` is one ratio per mode, or
+    one number for all the modes.
+
+    Examples
+    --------
+    >>> m = Modes(participation=[[0, 0, 1.0, 0, 0, 0], [0, 1.0, 0, 0, 0, 0]],
+    ...           frequencies_hz=[1.0, 2.5], damping=0.005)
+    >>> [round(w, 4) for w in m.frequencies], m.damping
+    ([6.2832, 15.708], [0.005, 0.005])
     """
 
     participation: list[Annotated[list[Real], Field(min_length=6, max_length=6)]] = Field(
@@ -180,15 +197,48 @@ class Modes(_Frozen):
     reference: Literal["anchor", "cg"] = Field(
         default="anchor", description="Point the participation factors are given at."
     )
-    frequencies: list[Positive] = Field(description="Angular frequencies of the cantilevered modes (rad/s).")
-    damping: list[NonNegative] = Field(description="Damping ratios of the modes.")
+    frequencies: list[Positive] | None = Field(
+        default=None, description="Angular frequencies of the cantilevered modes (rad/s).")
+    frequencies_hz: list[Positive] | None = Field(
+        default=None, exclude=True, repr=False,
+        description="The frequencies in Hz instead (input only: converted to ``frequencies``, 2 pi f).")
+    damping: list[NonNegative] = Field(description="Damping ratios of the modes (one number: all the modes).")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _one_damping(cls, value: Any) -> Any:
+        # a single valid ratio for all the modes; an invalid one is reported by _scalar_damping
+        if isinstance(value, dict):
+            d, rows = value.get("damping"), value.get("participation")
+            if _is_number(d) and math.isfinite(d) and d >= 0 and isinstance(rows, (list, tuple)) and rows:
+                return {**value, "damping": [float(d)] * len(rows)}
+        return value
+
+    @field_validator("damping", mode="before")
+    @classmethod
+    def _scalar_damping(cls, value: Any) -> Any:
+        if _is_number(value):
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError("a damping ratio must be finite and >= 0 (one for all the modes, or one per mode)")
+            return [value]  # participation is invalid: its own error is reported
+        return value
 
     @model_validator(mode="after")
     def _lengths(self) -> Modes:
+        if self.frequencies is not None and self.frequencies_hz is not None:
+            raise ValueError("give the frequencies in rad/s ('frequencies') or in Hz ('frequencies_hz'), "
+                             "not both")
+        if self.frequencies_hz is not None:
+            # the validated form has one unit: frozen, so set the field directly
+            self.__dict__["frequencies"] = [2.0 * math.pi * f for f in self.frequencies_hz]
+            self.__dict__["frequencies_hz"] = None
+        elif self.frequencies is None:
+            raise ValueError("frequencies is required (rad/s; or frequencies_hz in Hz)")
         n = len(self.participation)
         problems = []
         if len(self.frequencies) != n:
-            problems.append(f"frequencies has {len(self.frequencies)} entries for {n} modes")
+            given = "frequencies_hz" if "frequencies_hz" in self.model_fields_set else "frequencies"
+            problems.append(f"{given} has {len(self.frequencies)} entries for {n} modes")
         if len(self.damping) != n:
             problems.append(f"damping has {len(self.damping)} entries for {n} modes")
         if problems:
@@ -271,9 +321,25 @@ class SpinningTop(_Frozen):
     spin_rate: Real = Field(description="Spin rate Omega about z_a relative to the carrier (rad/s).")
     spin_inertia: Positive = Field(description="Principal inertia I_w about the spin axis (kg m^2).")
     radial_inertia: Positive = Field(description="Radial inertia I_r (kg m^2).")
+    spin_axis: Vector3 | None = Field(
+        default=None, exclude=True, repr=False,
+        description="Spin axis in the appendage frame, instead of an orientation whose z_a is the axis "
+                    "(input only: the appendage folds it into its orientation).")
 
-    _col = field_validator("cg", mode="before")(classmethod(lambda cls, v: _column(v)))
+    _col = field_validator("cg", "spin_axis", mode="before")(classmethod(lambda cls, v: _column(v)))
     _leaf = _no_children("spinning")
+    #: Set when ``cg`` was rotated into the frame of a ``spin_axis`` (its components are not the ones given).
+    _cg_rotated: bool = PrivateAttr(default=False)
+
+    @field_validator("spin_axis")
+    @classmethod
+    def _unit_axis(cls, axis: list[float] | None) -> list[float] | None:
+        if axis is None:
+            return None
+        norm = math.sqrt(sum(a * a for a in axis))
+        if norm < 1e-12:
+            raise ValueError("the spin axis must not be zero")
+        return [a / norm for a in axis]
 
     @model_validator(mode="after")
     def _realisable(self) -> SpinningTop:
@@ -327,6 +393,15 @@ class Revolute(_Frozen):
 
 
 Joint = Annotated[Union[Clamped, Revolute], Field(discriminator="type")]
+
+
+def _z_onto(axis: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking z = [0, 0, 1] onto the unit vector ``axis`` (a half turn about x if -z)."""
+    cos = float(axis[2])
+    if cos < -1.0 + 1e-12:
+        return np.diag([1.0, -1.0, -1.0])
+    k = skew(np.cross([0.0, 0.0, 1.0], axis))  # Rodrigues with sin * k_unit = k
+    return np.eye(3) + k + (k @ k) / (1.0 + cos)
 
 
 def _orientation(value: Any) -> Any:
@@ -384,6 +459,27 @@ class Appendage(_Frozen):
         if np.linalg.det(m) < 0:
             raise ValueError("orientation must be a proper rotation (det = +1), not a reflection")
         return rows
+
+    @model_validator(mode="after")
+    def _fold_spin_axis(self) -> Appendage:
+        """A spinning top's ``spin_axis`` becomes the orientation: z_a on the axis, the same physics.
+
+        The spinner's frame is the appendage frame turned by R, the smallest rotation
+        taking z onto the axis: TM' = TM R, a revolute axis r' = R^T r (so that
+        TM' Rot(r', angle) = TM Rot(r, angle) R) and the centre of mass cg' = R^T cg.
+        """
+        body = self.body
+        if not isinstance(body, SpinningTop) or body.spin_axis is None:
+            return self
+        rot = _z_onto(np.array(body.spin_axis))
+        folded = body.model_copy(update={"cg": (rot.T @ np.array(body.cg)).tolist(), "spin_axis": None})
+        folded._cg_rotated = bool(np.any(np.array(body.cg) != 0.0))
+        self.__dict__["orientation"] = (np.array(self.orientation) @ rot).tolist()
+        self.__dict__["body"] = folded
+        if isinstance(self.joint, Revolute):
+            self.__dict__["joint"] = self.joint.model_copy(
+                update={"axis": (rot.T @ np.array(self.joint.axis)).tolist()})
+        return self
 
     @property
     def frame(self) -> np.ndarray:
@@ -448,6 +544,7 @@ class Spacecraft(_Frozen):
     @model_validator(mode="after")
     def _uncertain_paths(self) -> Spacecraft:
         if self.uncertain:
+            self.__dict__["uncertain"] = spread_damping(self, self.uncertain)
             problems = path_problems(self, self.uncertain)
             if problems:
                 raise ValueError("; ".join(f"{format_path(loc) or 'uncertain'}: {message}"

@@ -29,7 +29,7 @@ from pydantic import Field, field_validator, model_validator
 from .schema import Real, _Frozen
 
 __all__ = ["UncertainReal", "extract_uncertain", "inline_uncertain", "path_problems", "parse_path",
-           "format_path"]
+           "format_path", "spread_damping"]
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _TOKEN = re.compile(r"([A-Za-z_][A-Za-z_0-9]*)|\[(\d+)\]")
@@ -178,9 +178,35 @@ def inline_uncertain(data: Any, uncertain: dict[str, UncertainReal], prefix: tup
     return data
 
 
+def spread_damping(spacecraft, uncertain: dict[str, UncertainReal]) -> dict[str, UncertainReal]:
+    """One uncertain damping ratio written for all the modes (``damping: {nominal: ...}``) becomes the
+    same parameter at each mode's ``damping[i]``."""
+    if not any(path.endswith("modes.damping") for path in uncertain):
+        return uncertain
+    out: dict[str, UncertainReal] = {}
+    for path, spec in uncertain.items():
+        target = _target(spacecraft, parse_path(path)) if path.endswith("modes.damping") else None
+        if isinstance(target, list):
+            out.update({f"{path}[{i}]": spec for i in range(len(target))})
+        else:
+            out[path] = spec
+    return out
+
+
+def _target(obj, loc: tuple):
+    try:
+        for part in loc:
+            obj = obj[part] if isinstance(part, int) else getattr(obj, part)
+    except (AttributeError, IndexError, TypeError):
+        return None
+    return obj
+
+
 _FORBIDDEN = {"orientation": "orientations are not parameters: make a revolute joint's angle uncertain instead",
               "axis": "joint axes are not parameters", "reference": "not a number", "name": "not a number",
-              "type": "not a number", "file": "not a number"}
+              "type": "not a number", "file": "not a number",
+              "frequencies_hz": "uncertain frequencies are given in rad/s: write them under 'frequencies'",
+              "spin_axis": "spin axes are not parameters"}
 
 
 def path_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple[tuple, str, Any]]:
@@ -219,6 +245,9 @@ def _leaf_problem(spacecraft, loc: tuple) -> str | None:
             if isinstance(part, int):
                 obj = obj[part]
             elif hasattr(type(obj), "model_fields") and part in type(obj).model_fields:
+                if part == "cg" and getattr(obj, "_cg_rotated", False):
+                    return ("the centre of mass of a spinning top given with a spin_axis is turned into the "
+                            "spinner's frame, so its components cannot be uncertain: give the orientation instead")
                 obj = getattr(obj, part)
             else:
                 return f"names no field of the description ({part!r} is unknown here)"

@@ -19,6 +19,7 @@ Conventions of Table 3.2 applied here:
 - ``SA{i}.omega`` present: a spinning top, ``Izz`` its spin inertia, ``Ixx`` its
   radial inertia, ``flex`` must be 0;
 - ``SA{i}.flex`` (default 0): 1 gives ``L`` at the centre of mass, 2 at ``P``;
+- ``SA{i}.z`` is one damping ratio per mode, or one for all the modes;
 - ``Ixy``, ``Ixz``, ``Iyz`` default to 0;
 - an uncertain parameter (``ureal``, section 3.9) may stand for any number but those
   of the rotations ``TM`` and ``pivotdir``: the description holds, in place of the
@@ -252,6 +253,8 @@ class _Reader:
         if participation is None:
             return None
         count = len(participation)
+        if damping is not None and len(damping) == 1:
+            damping = damping * count  # one ratio for all the modes, as MATLAB's .* would spread it
         for name, values in (("wi", frequencies), ("z", damping)):
             if values is not None and len(values) != count:
                 f.problem(name, f"must have {count} values, one per row (mode) of {f.sdt}.L",
