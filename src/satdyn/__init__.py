@@ -1,26 +1,16 @@
 """satdyn: linear dynamics models of spacecraft with flexible appendages,
-joints and spinning rotors (a Python successor of the Satellite Dynamics Toolbox)."""
+joints and spinning rotors (a Python successor of the Satellite Dynamics Toolbox).
 
+The names below are imported on first use (PEP 562), so that ``import satdyn``
+and ``satdyn --version`` do not pay for pydantic, python-control, SciPy or
+matplotlib until a description is read or a model is built.
+"""
+
+from __future__ import annotations
+
+import importlib
 from pathlib import Path
-
-from .description import (
-    Appendage,
-    Assembly,
-    Clamped,
-    FlexibleBody,
-    Hub,
-    Inertia,
-    Modes,
-    Revolute,
-    RigidBody,
-    Spacecraft,
-    SpinningTop,
-)
-from .description.loading import load, loads, validate
-from .errors import DescriptionError, MFileError, ModelError, SatdynError, SatdynWarning
-from .kinematics import kinematic_model, rotation_matrix, skew
-from .model import Model, build_model
-from .batch import ModelBatch, build_batch
+from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
@@ -28,32 +18,43 @@ __version__ = "0.1.0"
 #: as ``.m`` data files and YAML descriptions; the repository's ``examples/``).
 EXAMPLES = Path(__file__).resolve().parent / "examples"
 
-__all__ = [
-    "EXAMPLES",
-    "build_model",
-    "Model",
-    "build_batch",
-    "ModelBatch",
-    "load",
-    "loads",
-    "validate",
-    "skew",
-    "kinematic_model",
-    "rotation_matrix",
-    "Appendage",
-    "Assembly",
-    "Clamped",
-    "FlexibleBody",
-    "Hub",
-    "Inertia",
-    "Modes",
-    "Revolute",
-    "RigidBody",
-    "Spacecraft",
-    "SpinningTop",
-    "DescriptionError",
-    "MFileError",
-    "ModelError",
-    "SatdynError",
-    "SatdynWarning",
-]
+#: Public name -> the module that defines it.
+_EXPORTS = {
+    "build_model": "model", "Model": "model",
+    "build_batch": "batch", "ModelBatch": "batch",
+    "load": "description.loading", "loads": "description.loading", "validate": "description.loading",
+    "skew": "kinematics", "kinematic_model": "kinematics", "rotation_matrix": "kinematics",
+    **{name: "description" for name in ("Appendage", "Assembly", "Clamped", "FlexibleBody", "Hub", "Inertia",
+                                        "Modes", "Revolute", "RigidBody", "Spacecraft", "SpinningTop")},
+    **{name: "errors" for name in ("DescriptionError", "MFileError", "ModelError", "SatdynError",
+                                   "SatdynWarning")},
+}
+
+__all__ = ["EXAMPLES", *_EXPORTS]
+
+if TYPE_CHECKING:  # for type checkers and IDEs: the same names, imported eagerly
+    from .batch import ModelBatch, build_batch
+    from .description import (Appendage, Assembly, Clamped, FlexibleBody, Hub, Inertia, Modes, Revolute,
+                              RigidBody, Spacecraft, SpinningTop)
+    from .description.loading import load, loads, validate
+    from .errors import DescriptionError, MFileError, ModelError, SatdynError, SatdynWarning
+    from .kinematics import kinematic_model, rotation_matrix, skew
+    from .model import Model, build_model
+
+
+def __getattr__(name: str):
+    module = _EXPORTS.get(name)
+    if module is None:
+        try:  # a subpackage not imported yet (satdyn.analysis, satdyn.sdt, ...)
+            return importlib.import_module(f"{__name__}.{name}")
+        except ModuleNotFoundError as err:
+            if err.name != f"{__name__}.{name}":
+                raise
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value  # once imported, a plain attribute
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -30,7 +30,7 @@ def _count(text: str) -> int:
 
 def add_sample_parser(sub) -> argparse.ArgumentParser:
     """Add ``sample`` to the subcommands of the ``satdyn`` parser."""
-    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE
+    from .uncertain.results import DEFAULT_CHUNK_SIZE  # not montecarlo: 'satdyn --help' stays light
 
     sample = sub.add_parser(
         "sample", help="Monte Carlo over the uncertain parameters: modes, peak gain, singular-value envelope",
@@ -42,11 +42,15 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                     "Example: satdyn sample Spacecraft1u.yaml -n 1e5 -o results.npz")
     sample.add_argument("file", metavar="FILE", help="spacecraft description with uncertain parameters: "
                                                      ".yaml/.yml or SDT .m data file (ureal)")
-    sample.add_argument("-n", "--samples", dest="n", required=True, type=_count, metavar="N",
-                        help="number of samples (e.g. 100000 or 1e5)")
+    sample.add_argument("-n", "--samples", dest="n", type=_count, metavar="N",
+                        help="number of samples (e.g. 100000 or 1e5); required unless --resume gives it")
     sample.add_argument("-o", "--output", required=True, metavar="OUT", help="results file (.npz)")
-    sample.add_argument("--seed", type=int, default=0, metavar="S", help="random seed (default 0)")
-    sample.add_argument("--chunk-size", type=_count, default=DEFAULT_CHUNK_SIZE, metavar="K",
+    sample.add_argument("--resume", metavar="RUN.npz",
+                        help="continue a run stopped by Ctrl-C, or extend a finished one to -n samples: its "
+                             "samples are kept and only the others computed (same file, seed and chunk size, "
+                             "which it gives); the result is that of one run of N samples")
+    sample.add_argument("--seed", type=int, default=None, metavar="S", help="random seed (default 0)")
+    sample.add_argument("--chunk-size", type=_count, default=None, metavar="K",
                         help=f"samples per chunk, the unit of work of a worker (default {DEFAULT_CHUNK_SIZE:,})")
     sample.add_argument("--scheduler", default="auto", metavar="WHERE",
                         help="local (a Dask cluster of --workers processes on this machine), serial (this "
@@ -55,7 +59,7 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                              "else serial")
     sample.add_argument("--workers", type=_count, metavar="W",
                         help=f"worker processes of --scheduler local (default: one per CPU, {os.cpu_count()} here)")
-    sample.add_argument("--model", choices=("inverse", "direct"), default="inverse",
+    sample.add_argument("--model", choices=("inverse", "direct"), default=None,
                         help="inverse (forces -> accelerations, default) or direct (accelerations -> forces)")
     sample.add_argument("--at", default="G", metavar="POINT", help=_AT_HELP)
     sample.add_argument("--set", dest="globals", action="append", default=[], metavar="NAME=VALUE",
@@ -75,17 +79,24 @@ def _fail(message: str, status: int = 1) -> int:
 
 def run_sample(args) -> int:
     """Run ``satdyn sample``; returns the exit status (SatdynError and OSError go to :func:`satdyn.cli.main`)."""
+    from .errors import RunInterrupted
     from .uncertain.model import uncertain_model
-    from .uncertain.montecarlo import monte_carlo
+    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MonteCarloResult, monte_carlo
 
     out = Path(args.output)
     if out.suffix.lower() != ".npz":
         return _fail(f"-o: the results are written to an .npz file; got {args.output!r}")
     if not out.parent.is_dir():  # before the run, not after it
         return _fail(f"-o: no folder {str(out.parent)!r} to write {out.name} in")
+    if args.n is None and args.resume is None:
+        return _fail("-n N (the number of samples) is required, unless --resume continues a run", status=2)
+    previous = MonteCarloResult.load(args.resume) if args.resume is not None else None
+    n = args.n if args.n is not None else previous.n_requested
+    chunk_size = args.chunk_size or (previous.chunk_size if previous is not None else DEFAULT_CHUNK_SIZE)
     scheduler = args.scheduler
     if scheduler == "auto":
-        scheduler = "local" if args.n > args.chunk_size else "serial"
+        left = n - (previous.n // chunk_size * chunk_size if previous is not None else 0)
+        scheduler = "local" if left > chunk_size else "serial"
     if args.workers is not None and scheduler != "local":
         return _fail("--workers sets the size of --scheduler local", status=2)
     progress = sys.stderr.isatty() if args.progress is None else args.progress
@@ -99,10 +110,10 @@ def run_sample(args) -> int:
         spacecraft = spacecraft.model_copy(update={"name": Path(args.file).stem})
     umodel = uncertain_model(spacecraft, at=_point(args.at))
     try:
-        result = monte_carlo(umodel, args.n, seed=args.seed, chunk_size=args.chunk_size, model=args.model,
-                             scheduler=scheduler, workers=args.workers, progress=progress)
-    except KeyboardInterrupt:
-        return _fail("interrupted", status=130)
+        result = monte_carlo(umodel, n, seed=args.seed, chunk_size=args.chunk_size, model=args.model,
+                             scheduler=scheduler, workers=args.workers, progress=progress, resume=previous)
+    except RunInterrupted as err:
+        return _interrupted(args, out, err.partial, n, chunk_size)
     except ValueError as err:  # ModelError included: no parameters, invalid samples, a bad --scheduler
         if args.debug:
             raise
@@ -111,3 +122,35 @@ def run_sample(args) -> int:
     print("\n".join(result.summary()))
     print(f"\nwrote {out}")
     return 0
+
+
+def _interrupted(args, out: Path, partial, n: int, chunk_size: int) -> int:
+    """Ctrl-C: save the complete chunks, say so and how to go on (exit 130, as a shell does)."""
+    if partial is None:
+        return _fail(f"interrupted before the first chunk of {chunk_size:,} samples was complete; nothing saved",
+                     status=130)
+    partial.save(out)
+    command = ["satdyn", "sample", args.file, "--resume", str(out), "-o", str(out)]
+    command += [f"--set={name}={_matlab(value)}" for name, value in args.globals]
+    if args.at != "G":
+        command += ["--at", args.at]
+    print(f"satdyn: interrupted: saved the first {partial.n:,} of {n:,} samples ({partial.n // partial.chunk_size} "
+          f"complete chunks of {partial.chunk_size:,}) to {out}\n"
+          f"  resume with:  {' '.join(_quote(c) for c in command)}\n"
+          f"  (add -n N to extend it to N samples; the result is the one a single run gives)", file=sys.stderr)
+    return 130
+
+
+def _matlab(value) -> str:
+    import numpy as np
+
+    a = np.atleast_2d(value)
+    if a.size == 1 and np.ndim(value) == 0:
+        return f"{float(value):g}"
+    return "[" + ";".join(",".join(f"{x:g}" for x in row) for row in a) + "]"
+
+
+def _quote(text: str) -> str:
+    import shlex
+
+    return shlex.quote(text)

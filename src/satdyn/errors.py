@@ -18,6 +18,7 @@ __all__ = [
     "DescriptionError",
     "MFileError",
     "ModelError",
+    "RunInterrupted",
 ]
 
 
@@ -143,3 +144,17 @@ class MFileError(SatdynError, ValueError):
 class ModelError(SatdynError, ValueError):
     """A model cannot be built or transformed as asked (for instance a
     singular mass matrix seen from a joint, or an unknown reference point)."""
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """A long computation stopped by Ctrl-C, with what it had finished.
+
+    A :class:`KeyboardInterrupt`, so that a caller that does not know it stops as
+    before. ``partial`` is the result of the work finished (for a Monte Carlo run,
+    a :class:`~satdyn.uncertain.montecarlo.MonteCarloResult` of the first
+    complete chunks, which a later run can resume), or None if nothing was.
+    """
+
+    def __init__(self, message: str, partial: Any = None):
+        super().__init__(message)
+        self.partial = partial

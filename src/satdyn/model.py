@@ -11,9 +11,8 @@ from __future__ import annotations
 
 from functools import cached_property
 from pathlib import Path
-from typing import Sequence, Union
+from typing import TYPE_CHECKING, Sequence, Union
 
-import control
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
@@ -21,6 +20,13 @@ from .core.frequency import direct_response, inverse_response
 from .core.realization import direct_matrices, inverse_matrices, mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
 from .errors import ModelError
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control (and the SciPy and matplotlib it imports) when a StateSpace is first made
+    from ._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["Model", "build_model", "Point", "RIGID_LABELS", "MAX_DENSE_STATES"]
 

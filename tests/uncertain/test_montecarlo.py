@@ -200,7 +200,9 @@ def test_progress_bar_on_a_stream_that_is_not_a_terminal(umodel, capsys):
     out, err = capsys.readouterr()
     assert out == ""
     lines = err.strip().splitlines()
-    assert len(lines) == 4 and "\r" not in err
+    # a line at once (0 %), then one per tenth of the run: here per chunk of a quarter
+    assert len(lines) == 5 and "\r" not in err
+    assert "  0%  0/400 samples" in lines[0]
     assert lines[-1].startswith("[#####") and "100%  400/400 samples" in lines[-1]
 
 
@@ -309,3 +311,86 @@ def test_cli_sample_runs_on_a_local_cluster_when_there_are_several_chunks(tmp_pa
     assert "(serial)" in serial.stdout
     a, b = np.load(tmp_path / "r.npz"), np.load(tmp_path / "s.npz")
     np.testing.assert_array_equal(a["mode_frequency"], b["mode_frequency"])
+
+
+# ------------------------------------------------------------- resume and extend
+
+
+def test_a_run_extended_is_the_single_run_bit_for_bit(umodel, serial):
+    first = monte_carlo(umodel, 1000, seed=7, chunk_size=250, omega=OMEGA)
+    assert first.complete and first.n_requested == 1000
+    extended = monte_carlo(umodel, 2000, resume=first)                  # seed, chunks, grid from the run
+    assert_same_samples(extended, serial)
+    # a run that ends with a short chunk: that chunk is computed again, whole
+    short = monte_carlo(umodel, 1100, seed=7, chunk_size=250, omega=OMEGA)
+    assert_same_samples(monte_carlo(umodel, 2000, resume=short), serial)
+
+
+def test_an_interrupted_run_keeps_its_complete_chunks_and_resumes(umodel, serial, tmp_path, monkeypatch):
+    from satdyn.errors import RunInterrupted
+    from satdyn.uncertain import montecarlo as mc
+
+    run_chunk = mc._run_chunk
+
+    def stop_at_chunk_3(chunk, *args, **kwargs):
+        if chunk.index == 3:
+            raise KeyboardInterrupt
+        return run_chunk(chunk, *args, **kwargs)
+
+    monkeypatch.setattr(mc, "_run_chunk", stop_at_chunk_3)
+    with pytest.raises(RunInterrupted, match="interrupted after 750 of 2,000 samples") as info:
+        monte_carlo(umodel, 2000, seed=7, chunk_size=250, omega=OMEGA)
+    partial = info.value.partial
+    assert isinstance(info.value, KeyboardInterrupt)
+    assert (partial.n, partial.n_requested, partial.complete) == (750, 2000, False)
+    assert_array_equal(partial.values, serial.values[:750])
+    assert "750 samples (interrupted: 2,000 asked for)" in partial.summary()[0]
+    monkeypatch.setattr(mc, "_run_chunk", run_chunk)
+    partial.save(tmp_path / "partial.npz")
+    resumed = monte_carlo(umodel, resume=MonteCarloResult.load(tmp_path / "partial.npz"))
+    assert_same_samples(resumed, serial)
+
+
+def test_resume_refuses_a_run_of_other_samples(umodel, serial, sc1u, examples):
+    for kwargs, message in (({"seed": 8}, r"differs in seed 7 \(now 8\)"),
+                            ({"chunk_size": 100}, r"differs in chunk size 250 \(now 100\)"),
+                            ({"model": "direct"}, r"differs in model 'inverse' \(now 'direct'\)"),
+                            ({"omega": OMEGA[:-1]}, "differs in the frequency grid"),
+                            ({"n": 1000}, r"has 2,000 samples already; ask for more \(got n=1,000\)")):
+        with pytest.raises(ModelError, match=message):
+            monte_carlo(umodel, resume=serial, **kwargs)
+    other = uncertain_model(examples / "Spacecraft1u.yaml")
+    with pytest.raises(ModelError, match="differs in parameters"):
+        monte_carlo(other, resume=serial)
+
+
+def test_cli_sample_ctrl_c_saves_and_says_how_to_resume(tmp_path, sc1u):
+    import signal
+    import time
+
+    out = tmp_path / "run.npz"
+    args = [sys.executable, "-m", "satdyn", "sample", str(sc1u), "-n", "1500", "--chunk-size", "100", "-o", str(out),
+            "--scheduler", "serial", "--progress"]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    lines = []
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:       # the bar shows at once (0 %), then a line per tenth
+        lines.append(proc.stderr.readline())
+        if "samples" in lines[-1] and "  0%" not in lines[-1]:
+            break
+    assert " 0%  0/1,500 samples" in lines[0], lines
+    proc.send_signal(signal.SIGINT)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 130, stderr
+    assert "Traceback" not in stderr
+    saved = MonteCarloResult.load(out)
+    assert saved.n >= 100 and saved.n % 100 == 0 and saved.n_requested == 1500
+    assert f"satdyn: interrupted: saved the first {saved.n:,} of 1,500 samples" in stderr
+    assert f"resume with:  satdyn sample {sc1u} --resume {out} -o {out}" in stderr
+    # the command it gives, as given: the result is the single run's
+    resumed = subprocess.run([sys.executable, "-m", "satdyn", "sample", str(sc1u), "--resume", str(out), "-o", str(out)],
+                             capture_output=True, text=True, timeout=300)
+    assert resumed.returncode == 0, resumed.stderr
+    assert "Monte Carlo: 1,500 samples" in resumed.stdout
+    whole = monte_carlo(uncertain_model(sc1u), 1500, chunk_size=100)
+    assert_same_samples(MonteCarloResult.load(out), whole)

@@ -11,7 +11,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize
 
 from ..core.frequency import direct_response
 
@@ -334,6 +333,8 @@ def worst_case(umodel, quantity: Quantity, *, maximize: bool = True, samples: in
     scores = np.concatenate([evaluate(d[i:i + 2000]) for i in range(0, len(d), 2000)])
     best = np.argsort(sign * scores)[:starts]
     best_d, best_value = d[best[0]], scores[best[0]]
+    from scipy.optimize import minimize  # on first use: SciPy's optimiser is not needed to build models
+
     for start in d[best]:
         result = minimize(lambda x: sign * evaluate(x[None, :])[0], start, method="L-BFGS-B",
                           bounds=[(-1.0, 1.0)] * p, options={"maxiter": 50})

@@ -14,8 +14,8 @@ by the structured reduction of :meth:`satdyn.core.lft.Lft.reduced`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from ..batch import _assign
@@ -25,6 +25,13 @@ from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
 from ..errors import ModelError
 from .parameters import as_values
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control when a StateSpace is first made
+    from .._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["UncertainSystem", "UncertainMatrix", "uncertain_system", "uncertain_mass_properties"]
 

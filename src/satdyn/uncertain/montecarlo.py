@@ -31,29 +31,24 @@ import math
 import os
 import re
 import sys
+import threading
 import time
-from dataclasses import dataclass, fields
-from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
 
-from ..errors import DescriptionError, ModelError
-from .model import UncertainModel, uncertain_model
+from ..errors import DescriptionError, ModelError, RunInterrupted
 from .analysis import oscillatory_modes
+from .model import UncertainModel, uncertain_model
 from .parameters import random_values
+from .results import DEFAULT_CHUNK_SIZE, FORMAT, MonteCarloResult
 
 __all__ = ["MonteCarloResult", "monte_carlo", "chunk_plan", "block_size", "FORMAT",
            "DEFAULT_CHUNK_SIZE", "BLOCK_ELEMENTS"]
 
-#: The ``format`` entry of the files :meth:`MonteCarloResult.save` writes.
-FORMAT = "satdyn-montecarlo-1"
-#: Samples per chunk (part of what makes the samples reproducible: see the module docstring).
-DEFAULT_CHUNK_SIZE = 10_000
 #: Complex entries of the frequency responses (samples x frequencies x n x n) computed at once
 #: (16 MB; blocks of about this size were the fastest on the reference spacecraft).
 BLOCK_ELEMENTS = 1_000_000
-
 
 
 class _Chunk(NamedTuple):
@@ -82,8 +77,11 @@ def block_size(n_channels: int, n_freq: int, n_states: int) -> int:
 
 
 def _run_chunk(chunk: _Chunk, umodel: UncertainModel, omega: np.ndarray, model: str, n_modes: int,
-               block: int) -> dict:
-    """Every per-sample number and the partial reductions of one chunk (runs on a worker)."""
+               block: int, on_block=None) -> dict:
+    """Every per-sample number and the partial reductions of one chunk (runs on a worker).
+
+    ``on_block(samples)`` is called after each block (in this process: the progress bar).
+    """
     values = random_values(umodel.parameters, chunk.size, np.random.default_rng(chunk.seed))
     n_ch = len(umodel.channels)
     out = {"values": values, "total_mass": np.empty(chunk.size), "total_cg": np.empty((chunk.size, 3)),
@@ -113,6 +111,8 @@ def _run_chunk(chunk: _Chunk, umodel: UncertainModel, omega: np.ndarray, model: 
         out["mode_frequency"][start:stop] = f
         out["mode_damping"][start:stop] = z
         out["mode_count"][start:stop] = count
+        if on_block is not None:
+            on_block(stop - start)
     return {"chunk": chunk.index, "start": chunk.start, "per_sample": out, "sv_min": sv_min, "sv_max": sv_max,
             "sv_sum": sv_sum}
 
@@ -127,242 +127,71 @@ def _invalid_samples(err: DescriptionError, first: int) -> str:
             f"parameters{note}:\n" + "\n".join(f"  {line}" for line in renumbered))
 
 
-@dataclass(eq=False)
-class MonteCarloResult:
-    """The samples of a Monte Carlo run and what was computed at each.
+class _Progress:
+    """A text progress bar on stderr: redrawn in place on a terminal, a line per tenth otherwise.
 
-    Per-sample arrays have the samples first (``n`` rows). Frequencies are
-    in rad/s, masses in kg, positions in m in the hub frame R_b from O.
-    The singular values are those of the ``model`` (``"inverse"``: forces
-    and torques to accelerations; ``"direct"``: accelerations to forces and
-    torques), in SI units, largest first at each frequency.
-
-    Attributes
-    ----------
-    name : str
-        The spacecraft's name.
-    model : str
-        ``"inverse"`` or ``"direct"``.
-    parameter_names : tuple of str
-    parameter_nominal, parameter_low, parameter_high : ndarray, shape (p,)
-        Nominal value and range of each parameter (samples are uniform in the range).
-    channels : tuple of str
-        The channel labels, in the order of the model's inputs and outputs.
-    omega : ndarray, shape (F,)
-        The frequency grid (rad/s) of the singular values and of the peak.
-    seed, n, chunk_size : int
-        What the samples depend on (see :func:`monte_carlo`).
-    elapsed_s : float
-        Wall time of the computation (s), from the first chunk sent to the last combined.
-    startup_s : float
-        Wall time spent starting (``"local"``) or connecting to the cluster before (s); 0 for a serial run.
-    scheduler : str
-        Where it ran (``"serial"``, ``"local cluster, 2 worker processes"``, a scheduler address ...).
-    values : ndarray, shape (n, p)
-        The parameter values of each sample.
-    total_mass : ndarray, shape (n,)
-    total_cg : ndarray, shape (n, 3)
-        Centre of mass G (m, hub frame, from O).
-    peak_gain : ndarray, shape (n,)
-        The largest singular value over the grid ``omega`` (a lightly damped
-        peak between two grid points is underestimated: refine the grid to
-        resolve it).
-    peak_frequency : ndarray, shape (n,)
-        The grid frequency of ``peak_gain`` (rad/s).
-    mode_frequency, mode_damping : ndarray, shape (n, n_modes)
-        Natural frequency (rad/s) and damping ratio of the oscillatory modes
-        (flexible and gyroscopic) of ``model``, sorted by frequency.
-        ``n_modes`` is the nominal model's number of modes; NaN where a
-        sample has fewer.
-    mode_count : ndarray of int, shape (n,)
-        The number of oscillatory modes found in each sample (``n_modes``
-        unless a mode became overdamped, or a real pair split).
-    sv_min, sv_max, sv_mean : ndarray, shape (n_channels, F)
-        Envelope of each singular value over the samples, at each frequency.
-    nominal_sv : ndarray, shape (n_channels, F)
-        Singular values of the nominal model.
-    nominal_total_mass : float
-    nominal_total_cg : ndarray, shape (3,)
-    nominal_mode_frequency, nominal_mode_damping : ndarray, shape (n_modes,)
+    It shows at once (0 %), and on a terminal a clock thread redraws it every
+    second, so that a run whose first chunk takes a minute still shows it is working.
     """
 
-    name: str
-    model: str
-    parameter_names: tuple
-    parameter_nominal: np.ndarray
-    parameter_low: np.ndarray
-    parameter_high: np.ndarray
-    channels: tuple
-    omega: np.ndarray
-    seed: int
-    n: int
-    chunk_size: int
-    elapsed_s: float
-    startup_s: float
-    scheduler: str
-    values: np.ndarray
-    total_mass: np.ndarray
-    total_cg: np.ndarray
-    peak_gain: np.ndarray
-    peak_frequency: np.ndarray
-    mode_frequency: np.ndarray
-    mode_damping: np.ndarray
-    mode_count: np.ndarray
-    sv_min: np.ndarray
-    sv_max: np.ndarray
-    sv_mean: np.ndarray
-    nominal_sv: np.ndarray
-    nominal_total_mass: float
-    nominal_total_cg: np.ndarray
-    nominal_mode_frequency: np.ndarray
-    nominal_mode_damping: np.ndarray
-
-    _TEXT = ("name", "model", "scheduler")
-    _LABELS = ("parameter_names", "channels")
-    _INTS = ("seed", "n", "chunk_size")
-
-    @property
-    def n_modes(self) -> int:
-        return self.mode_frequency.shape[1]
-
-    @property
-    def samples_per_second(self) -> float:
-        return self.n / self.elapsed_s if self.elapsed_s > 0 else math.inf
-
-    def __repr__(self) -> str:
-        return (f"<MonteCarloResult {self.name!r}: {self.n:,} samples of the {self.model} model, "
-                f"{len(self.parameter_names)} parameters, {self.n_modes} modes>")
-
-    # ------------------------------------------------------------------ files
-
-    def save(self, path) -> Path:
-        """Write the result to an ``.npz`` file (exactly ``path``); returns the path.
-
-        One key per attribute (see the class: same names, shapes and units),
-        plus ``format`` = ``"satdyn-montecarlo-1"``. Text (``format``,
-        ``name``, ``model``, ``scheduler``) is stored as 0-d str arrays, the
-        labels (``parameter_names``, ``channels``) as 1-d str arrays and the
-        scalars as 0-d arrays, so ``numpy.load(path)`` reads it without pickles.
-        """
-        path = Path(path)
-        arrays = {"format": np.array(FORMAT)}
-        for f in fields(self):
-            value = getattr(self, f.name)
-            arrays[f.name] = np.array(list(value), dtype=str) if f.name in self._LABELS else np.asarray(value)
-        with open(path, "wb") as out:
-            np.savez(out, **arrays)
-        return path
-
-    @classmethod
-    def load(cls, path) -> MonteCarloResult:
-        """Read a file written by :meth:`save`."""
-        with np.load(path, allow_pickle=False) as data:
-            if "format" not in data.files or str(data["format"]) != FORMAT:
-                raise ModelError(f"{path}: not a satdyn Monte Carlo file (expected format {FORMAT!r})")
-            kwargs = {}
-            for f in fields(cls):
-                value = data[f.name]
-                if f.name in cls._TEXT:
-                    value = str(value)
-                elif f.name in cls._LABELS:
-                    value = tuple(str(v) for v in value)
-                elif f.name in cls._INTS:
-                    value = int(value)
-                elif value.ndim == 0:
-                    value = float(value)
-                kwargs[f.name] = value
-        return cls(**kwargs)
-
-    # ------------------------------------------------------------------ text
-
-    def summary(self) -> list[str]:
-        """Lines of text: the run, the parameter ranges, and the ranges over the samples
-        of the mass properties, of the peak singular value and of each mode's frequency and damping."""
-        rate = self.samples_per_second
-        out = [f"Monte Carlo: {self.n:,} samples of the {self.model} model of {self.name} (seed {self.seed}, "
-               f"chunks of {self.chunk_size:,})",
-               f"  {self.elapsed_s:.3g} s, {rate:,.0f} samples/s ({self.scheduler}"
-               + (f", started in {self.startup_s:.2g} s)" if self.startup_s else ")"), "",
-               f"Parameters ({len(self.parameter_names)}, uniform in their ranges):"]
-        width = max((len(s) for s in self.parameter_names), default=4)
-        out.append(f"  {'name':<{width}}  {'nominal':>10}  {'low':>10}  {'high':>10}")
-        for k, name in enumerate(self.parameter_names):
-            out.append(f"  {name:<{width}}  {self.parameter_nominal[k]:>10.6g}  {self.parameter_low[k]:>10.6g}  "
-                       f"{self.parameter_high[k]:>10.6g}")
-        nominal_peak, at = self.nominal_sv[0].max(), self.omega[np.argmax(self.nominal_sv[0])]
-        out += ["", "Ranges over the samples (nominal in parentheses):",
-                f"  total mass            {_range(self.total_mass)} kg ({self.nominal_total_mass:.6g})"]
-        for k, axis in enumerate("xyz"):
-            out.append(f"  centre of mass {axis}      {_range(self.total_cg[:, k])} m "
-                       f"({self.nominal_total_cg[k]:.6g})")
-        out += [f"  peak singular value   {_range(self.peak_gain)} ({nominal_peak:.6g})",
-                f"    at                  {_range(self.peak_frequency)} rad/s ({at:.6g}), on a grid of "
-                f"{len(self.omega)} frequencies from {self.omega.min():.3g} to {self.omega.max():.3g} rad/s"]
-        out.append("")
-        if not self.n_modes:
-            out.append(f"The {self.model} model has no oscillatory modes.")
-            return out
-        out.append(f"Modes of the {self.model} model:")
-        out.append(f"  {'':>4}  {'natural frequency (rad/s)':^34}   {'damping ratio':^34}".rstrip())
-        out.append((f"  {'mode':>4}" + f"  {'nominal':>10}  {'min':>10}  {'max':>10} " * 2).rstrip())
-        for m in range(self.n_modes):
-            f, z = self.mode_frequency[:, m], self.mode_damping[:, m]
-            out.append(f"  {m + 1:>4}  {self.nominal_mode_frequency[m]:>10.5g}  {_min(f):>10.5g}  {_max(f):>10.5g}"
-                       f"   {self.nominal_mode_damping[m]:>10.4g}  {_min(z):>10.4g}  {_max(z):>10.4g}")
-        odd = int(np.count_nonzero(self.mode_count != self.n_modes))
-        if odd:
-            out.append(f"  {odd:,} sample{'s' if odd != 1 else ''} with a number of oscillatory modes other than "
-                       f"the nominal {self.n_modes} (overdamped or split modes; see mode_count)")
-        return out
-
-
-def _min(a) -> float:
-    return float(np.nanmin(a)) if np.isfinite(a).any() else math.nan
-
-
-def _max(a) -> float:
-    return float(np.nanmax(a)) if np.isfinite(a).any() else math.nan
-
-
-def _range(a) -> str:
-    return f"{_min(a):.6g} to {_max(a):.6g}"
-
-
-class _Progress:
-    """A text progress bar on stderr: redrawn in place on a terminal, a line per tenth otherwise."""
-
-    def __init__(self, total: int, enabled: bool, stream=None):
-        self.total, self.done, self.enabled = total, 0, enabled
+    def __init__(self, total: int, enabled: bool, stream=None, done: int = 0):
+        self.total, self.done, self.enabled = total, done, enabled
+        self.first = done
         self.stream = stream if stream is not None else sys.stderr
         self.start = self.last = time.perf_counter()
-        self.tenth = 0
+        self.tenth = 10 * done // max(total, 1)
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._clock = None
         try:
             self.tty = bool(self.stream.isatty())
         except (AttributeError, ValueError, OSError):
             self.tty = False
 
+    def __enter__(self) -> _Progress:
+        if self.enabled:
+            self._write(("\r" if self.tty else "") + self._line(time.perf_counter()) + ("" if self.tty else "\n"))
+            if self.tty:
+                self._clock = threading.Thread(target=self._tick, daemon=True)
+                self._clock.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        if self._clock is not None:
+            self._clock.join()
+        if self.enabled and self.tty and self.done < self.total:
+            self._write("\n")  # an interrupted bar: what follows starts on its own line
+
+    def _tick(self) -> None:
+        while not self._stop.wait(1.0):
+            with self._lock:
+                if self.enabled and self.done < self.total:
+                    self._write("\r" + self._line(time.perf_counter()))
+
     def update(self, samples: int) -> None:
-        self.done += samples
-        if not self.enabled:
-            return
-        now = time.perf_counter()
-        finished = self.done >= self.total
-        if self.tty and (now - self.last > 0.2 or finished):
-            self._write("\r" + self._line(now) + ("\n" if finished else ""))
-            self.last = now
-        elif not self.tty and (10 * self.done // self.total > self.tenth or finished):
-            self.tenth = 10 * self.done // self.total
-            self._write(self._line(now) + "\n")
+        with self._lock:
+            self.done += samples
+            if not self.enabled:
+                return
+            now = time.perf_counter()
+            finished = self.done >= self.total
+            if self.tty and (now - self.last > 0.2 or finished):
+                self._write("\r" + self._line(now) + ("\n" if finished else ""))
+                self.last = now
+            elif not self.tty and (10 * self.done // self.total > self.tenth or finished):
+                self.tenth = 10 * self.done // self.total
+                self._write(self._line(now) + "\n")
 
     def _line(self, now: float) -> str:
         fraction = self.done / self.total
         elapsed = now - self.start
-        rate = self.done / elapsed if elapsed > 0 else 0.0
+        rate = (self.done - self.first) / elapsed if elapsed > 0 else 0.0
         eta = (self.total - self.done) / rate if rate > 0 else math.inf
         bar = "#" * int(30 * fraction)
         eta_text = f", {eta:.0f} s left" if math.isfinite(eta) and self.done < self.total else ""
         return (f"[{bar:<30}] {100 * fraction:3.0f}%  {self.done:,}/{self.total:,} samples  "
-                f"{rate:,.0f}/s{eta_text}")
+                f"{rate:,.0f}/s{eta_text}  ({elapsed:.0f} s)")
 
     def _write(self, text: str) -> None:
         try:
@@ -373,10 +202,15 @@ class _Progress:
 
 
 class _Combiner:
-    """Collects the chunks in any order; folds the sums in chunk order, so that they are exact."""
+    """Collects the chunks in any order; folds the reductions in chunk order, so that they are exact.
 
-    def __init__(self, n: int, n_params: int, n_channels: int, n_freq: int, n_modes: int):
-        self.n = n
+    Only the chunks folded (0 to ``next - 1``, no gap) count: a run stopped with
+    chunks done beyond a gap keeps its first complete chunks, which are also the
+    first chunks of any longer run.
+    """
+
+    def __init__(self, n: int, n_params: int, n_channels: int, n_freq: int, n_modes: int, chunk_size: int):
+        self.n, self.chunk_size = n, chunk_size
         self.per_sample = {"values": np.empty((n, n_params)), "total_mass": np.empty(n),
                            "total_cg": np.empty((n, 3)), "peak_gain": np.empty(n), "peak_frequency": np.empty(n),
                            "mode_frequency": np.empty((n, n_modes)), "mode_damping": np.empty((n, n_modes)),
@@ -384,8 +218,18 @@ class _Combiner:
         self.sv_min = np.full((n_channels, n_freq), np.inf)
         self.sv_max = np.full((n_channels, n_freq), -np.inf)
         self.sv_sum = np.zeros((n_channels, n_freq))
-        self.pending: dict[int, np.ndarray] = {}
+        self.full = None  # the reductions over the complete chunks, when the last one is short
+        self.pending: dict[int, tuple] = {}
         self.next = 0
+
+    def start_from(self, previous: MonteCarloResult, chunks: int) -> None:
+        """Take the first ``chunks`` (complete) chunks of a previous run of the same samples."""
+        size = chunks * self.chunk_size
+        for key, value in self.per_sample.items():
+            value[:size] = getattr(previous, key)[:size]
+        self.sv_min[...], self.sv_max[...] = previous.full_sv_min, previous.full_sv_max
+        self.sv_sum[...] = previous.full_sv_sum
+        self.next = chunks
 
     def add(self, part: dict) -> int:
         start = part["start"]
@@ -393,18 +237,26 @@ class _Combiner:
         for key, value in part["per_sample"].items():
             self.per_sample[key][start:start + len(value)] = value
             size = len(value)
-        np.minimum(self.sv_min, part["sv_min"], out=self.sv_min)
-        np.maximum(self.sv_max, part["sv_max"], out=self.sv_max)
-        self.pending[part["chunk"]] = part["sv_sum"]
+        self.pending[part["chunk"]] = (part["sv_min"], part["sv_max"], part["sv_sum"], size)
         while self.next in self.pending:
-            self.sv_sum += self.pending.pop(self.next)
+            low, high, total, size_k = self.pending.pop(self.next)
+            if size_k < self.chunk_size:  # the short last chunk: keep what a longer run would resume from
+                self.full = (self.sv_min.copy(), self.sv_max.copy(), self.sv_sum.copy())
+            np.minimum(self.sv_min, low, out=self.sv_min)
+            np.maximum(self.sv_max, high, out=self.sv_max)
+            self.sv_sum += total
             self.next += 1
         return size
 
+    @property
+    def samples_done(self) -> int:
+        """Samples of the chunks folded (a prefix of the run)."""
+        return min(self.next * self.chunk_size, self.n)
 
-def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUNK_SIZE, omega=None,
-                model: str = "inverse", scheduler="serial", workers: int | None = None,
-                progress: bool = False) -> MonteCarloResult:
+
+def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_size: int | None = None,
+                omega=None, model: str | None = None, scheduler="serial", workers: int | None = None,
+                progress: bool = False, resume: MonteCarloResult | None = None) -> MonteCarloResult:
     """Sample the uncertain parameters and compute the model at each sample.
 
     Samples are uniform in the box of the parameters' ranges. For each, the
@@ -419,18 +271,21 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     umodel : UncertainModel or Spacecraft or str or Path
         The uncertain model (or a description or file to make one of).
     n : int
-        Number of samples.
+        Number of samples (with ``resume``: the total, default the number the
+        resumed run asked for).
     seed : int
-        Seed of ``numpy.random.SeedSequence``; chunk k draws from its k-th child.
+        Seed of ``numpy.random.SeedSequence``; chunk k draws from its k-th child
+        (default 0, or the resumed run's).
     chunk_size : int
-        Samples per chunk, the unit of work sent to a worker. The samples
+        Samples per chunk, the unit of work sent to a worker (default
+        :data:`DEFAULT_CHUNK_SIZE`, or the resumed run's). The samples
         depend on ``seed`` and ``chunk_size`` only (not on the scheduler or the
         number of workers).
     omega : array_like, optional
         Frequencies (rad/s) of the singular values; default
-        ``umodel.nominal.default_omega(200)``.
+        ``umodel.nominal.default_omega(200)`` (or the resumed run's grid).
     model : {"inverse", "direct"}
-        The inverse (forces -> accelerations) or direct model.
+        The inverse (forces -> accelerations, default) or direct model.
     scheduler : "serial" or "local" or str or distributed.Client
         ``"serial"`` (or None): in this process. ``"local"``: a
         ``distributed.LocalCluster`` of ``workers`` single-threaded processes
@@ -445,6 +300,11 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     progress : bool
         Draw a progress bar on stderr (in place on a terminal, one line per
         tenth of the run otherwise).
+    resume : MonteCarloResult, optional
+        A previous run of the same model (same parameters, seed, chunk size,
+        model and grid), interrupted or shorter: its complete chunks are kept and
+        only the others computed. The result is the one a single run of ``n``
+        samples gives, bit for bit (elapsed times aside).
 
     Returns
     -------
@@ -453,8 +313,12 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     Raises
     ------
     ModelError
-        If the model has no uncertain parameters, or a sample makes the
-        description invalid (the samples are named).
+        If the model has no uncertain parameters, a sample makes the
+        description invalid (the samples are named), or ``resume`` is a run of
+        other samples.
+    RunInterrupted
+        On Ctrl-C (a ``KeyboardInterrupt``): its ``partial`` is the result of the
+        first complete chunks (None if there are none), to save and resume.
     ValueError
         For an invalid argument.
 
@@ -474,6 +338,17 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     if not umodel.parameters:
         raise ModelError(f"{umodel.nominal.name or 'the spacecraft'} has no uncertain parameters to sample: "
                          "write a number as {name: MB_m, nominal: 100, percentage: 10} in the description")
+    if resume is not None:
+        n = resume.n_requested if n is None else n
+        seed = resume.seed if seed is None else seed
+        chunk_size = resume.chunk_size if chunk_size is None else chunk_size
+        model = resume.model if model is None else model
+        omega = resume.omega if omega is None else omega
+    if n is None:
+        raise ValueError("n, the number of samples, is required (without resume)")
+    seed = 0 if seed is None else seed
+    chunk_size = DEFAULT_CHUNK_SIZE if chunk_size is None else chunk_size
+    model = "inverse" if model is None else model
     n, chunk_size = _positive_int(n, "n"), _positive_int(chunk_size, "chunk_size")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be an integer >= 0; got {seed!r}")
@@ -485,6 +360,9 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     omega = nominal.default_omega(200) if omega is None else np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.ndim != 1 or not len(omega) or not np.isfinite(omega).all() or (omega < 0).any():
         raise ValueError(f"omega must be a 1-D array of frequencies >= 0 (rad/s); got shape {omega.shape}")
+    plan = chunk_plan(n, chunk_size, int(seed))
+    reused = 0 if resume is None else _chunks_to_reuse(resume, umodel, n, int(seed), chunk_size, model, omega,
+                                                       plan)
     # the workers get a fresh model (the description, no cached nominal model)
     payload = UncertainModel(umodel.spacecraft, umodel.at)
     nominal_values = np.array([p.nominal for p in umodel.parameters])
@@ -492,28 +370,72 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     nominal_f, nominal_z, _ = oscillatory_modes(nominal_batch.poles(model), n_modes=nominal_batch.structure.n_states)
     n_modes = int(np.isfinite(nominal_f[0]).sum())
     block = block_size(len(umodel.channels), len(omega), nominal_batch.structure.n_states)
-    plan = chunk_plan(n, chunk_size, int(seed))
-    combiner = _Combiner(n, len(umodel.parameters), len(umodel.channels), len(omega), n_modes)
-    if scheduler is None or scheduler == "serial":
-        where, startup, start = "serial", 0.0, time.perf_counter()
-        bar = _Progress(n, progress)
-        for chunk in plan:
-            bar.update(combiner.add(_run_chunk(chunk, payload, omega, model, n_modes, block)))
-        elapsed = time.perf_counter() - start
-    else:
-        where, startup, elapsed = _distributed(scheduler, workers, payload, plan, combiner, progress,
-                                               omega=omega, model=model, n_modes=n_modes, block=block)
-    c = combiner
-    return MonteCarloResult(
-        name=nominal.name or "", model=model, parameter_names=umodel.names, parameter_nominal=nominal_values,
-        parameter_low=np.array([p.low for p in umodel.parameters]),
-        parameter_high=np.array([p.high for p in umodel.parameters]), channels=tuple(umodel.channels),
-        omega=omega, seed=int(seed), n=n, chunk_size=chunk_size, elapsed_s=elapsed,
-        startup_s=startup, scheduler=where,
-        **c.per_sample, sv_min=c.sv_min, sv_max=c.sv_max, sv_mean=c.sv_sum / n,
-        nominal_sv=nominal_batch.singular_values(omega, model)[0],
-        nominal_total_mass=float(nominal_batch.total_mass[0]), nominal_total_cg=nominal_batch.total_cg[0],
-        nominal_mode_frequency=nominal_f[0, :n_modes], nominal_mode_damping=nominal_z[0, :n_modes])
+    combiner = _Combiner(n, len(umodel.parameters), len(umodel.channels), len(omega), n_modes, chunk_size)
+    if reused:
+        combiner.start_from(resume, reused)
+    todo = plan[reused:]
+    serial = scheduler is None or scheduler == "serial" or not todo
+    where, startup, start = "serial" if serial else str(scheduler), 0.0, time.perf_counter()
+
+    def result(samples: int, elapsed: float) -> MonteCarloResult:
+        c = combiner
+        full = c.full if c.full is not None and samples == n else (c.sv_min, c.sv_max, c.sv_sum)
+        return MonteCarloResult(
+            name=nominal.name or "", model=model, parameter_names=umodel.names, parameter_nominal=nominal_values,
+            parameter_low=np.array([p.low for p in umodel.parameters]),
+            parameter_high=np.array([p.high for p in umodel.parameters]), channels=tuple(umodel.channels),
+            omega=omega, seed=int(seed), n=samples, chunk_size=chunk_size,
+            elapsed_s=elapsed + (resume.elapsed_s if reused else 0.0), startup_s=startup, scheduler=where,
+            **{k: v[:samples] for k, v in c.per_sample.items()}, sv_min=c.sv_min.copy(), sv_max=c.sv_max.copy(),
+            sv_mean=c.sv_sum / samples, nominal_sv=nominal_batch.singular_values(omega, model)[0],
+            nominal_total_mass=float(nominal_batch.total_mass[0]), nominal_total_cg=nominal_batch.total_cg[0],
+            nominal_mode_frequency=nominal_f[0, :n_modes], nominal_mode_damping=nominal_z[0, :n_modes],
+            n_requested=n, full_sv_min=full[0].copy(), full_sv_max=full[1].copy(), full_sv_sum=full[2].copy())
+
+    try:
+        with _Progress(n, progress, done=combiner.samples_done) as bar:
+            if serial:
+                for chunk in todo:
+                    combiner.add(_run_chunk(chunk, payload, omega, model, n_modes, block, on_block=bar.update))
+                elapsed = time.perf_counter() - start
+            else:
+                where, startup, elapsed = _distributed(scheduler, workers, payload, todo, combiner, bar,
+                                                       omega=omega, model=model, n_modes=n_modes, block=block)
+    except KeyboardInterrupt:
+        done = combiner.samples_done
+        raise RunInterrupted(
+            f"interrupted after {done:,} of {n:,} samples (the first {combiner.next} complete chunks)",
+            result(done, time.perf_counter() - start) if done else None) from None
+    return result(n, elapsed)
+
+
+def _chunks_to_reuse(previous: MonteCarloResult, umodel, n, seed, chunk_size, model, omega, plan) -> int:
+    """How many complete chunks of ``previous`` the run ``(n, seed, chunk_size, model, omega)`` can keep."""
+    same = {"seed": (previous.seed, seed), "chunk size": (previous.chunk_size, chunk_size),
+            "model": (previous.model, model), "parameters": (tuple(previous.parameter_names), tuple(umodel.names)),
+            "channels": (tuple(previous.channels), tuple(umodel.channels))}
+    differ = [f"{what} {old!r} (now {new!r})" for what, (old, new) in same.items() if old != new]
+    bounds = np.array([[p.nominal, p.low, p.high] for p in umodel.parameters])
+    if not differ and not np.array_equal(
+            np.stack([previous.parameter_nominal, previous.parameter_low, previous.parameter_high], axis=1), bounds):
+        differ.append("the parameters' nominal values or ranges")
+    if not differ and not (len(previous.omega) == len(omega) and np.array_equal(previous.omega, omega)):
+        differ.append("the frequency grid")
+    if differ:
+        raise ModelError("cannot resume a run of other samples: it differs in " + "; ".join(differ))
+    if previous.full_sv_sum is None:
+        raise ModelError("cannot resume this run: its file was written by a version of satdyn that did not "
+                         "record what a resumed run needs")
+    if n < previous.n:
+        raise ModelError(f"the run to resume has {previous.n:,} samples already; ask for more (got n={n:,})")
+    reused = min(previous.n // chunk_size, len(plan))
+    if reused:  # the same samples: chunk 0 drawn again must give the values the file holds
+        first = plan[0]
+        values = random_values(umodel.parameters, first.size, np.random.default_rng(first.seed))
+        if not np.array_equal(values, previous.values[:first.size]):
+            raise ModelError("cannot resume this run: its samples are not those of this model, seed and chunk "
+                             "size (was it computed from another description?)")
+    return reused
 
 
 def _positive_int(value, name: str) -> int:
@@ -522,7 +444,7 @@ def _positive_int(value, name: str) -> int:
     return int(value)
 
 
-def _distributed(scheduler, workers, payload, plan, combiner, progress, **arguments) -> tuple[str, float, float]:
+def _distributed(scheduler, workers, payload, plan, combiner, bar, **arguments) -> tuple[str, float, float]:
     """Run the chunks on a Dask cluster: (where they ran, startup time, computing time)."""
     try:
         import distributed
@@ -546,7 +468,6 @@ def _distributed(scheduler, workers, payload, plan, combiner, progress, **argume
             raise ValueError("scheduler must be 'serial', 'local', the address of a Dask scheduler "
                              f"('tcp://host:8786') or a distributed.Client; got {scheduler!r}")
         startup = time.perf_counter() - start
-        bar = _Progress(combiner.n, progress)
         start = time.perf_counter()
         futures = []
         try:
