@@ -66,15 +66,25 @@ def test_plot_figure_3_2_selection_and_options(tmp_path, examples, cli):
     assert result.returncode == 0, result.stderr
 
 
-def test_plot_errors_are_one_line_exit_1(tmp_path, examples, cli):
-    result = run("plot", examples / "Spacecraft1.yaml", "--step", "--inputs", "9", "-o", tmp_path / "x.png")
-    assert result.returncode == 1
-    assert result.stderr.startswith("satdyn: error: --inputs: channel 9 out of range 1..6")
-    assert "Traceback" not in result.stderr and len(result.stderr.splitlines()) == 1
+def test_plot_errors_are_one_line(tmp_path, examples, cli):
     result = cli("plot", examples / "Spacecraft1.yaml", "--sigma", "-o", tmp_path / "x.unknown")
     assert result.returncode == 1 and "cannot write" in result.stderr and "Traceback" not in result.stderr
-    result = cli("plot", examples / "Spacecraft1.yaml", "--bode", "--channels", "Rot. Q", "-o", tmp_path / "x.png")
-    assert result.returncode == 1 and "unknown channel 'Rot. Q'" in result.stderr
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--step", "--inputs", "9"], "--inputs: channel 9 out of range 1..6 (see 'satdyn model')"),
+    (["--sigma", "--channels", "44"], "--channels: channel 44 out of range 1..6"),
+    (["--sigma", "--outputs", "7"], "--outputs: channel 7 out of range 1..6"),
+    (["--bode", "--channels", "Rot. Q"], "--channels: unknown channel 'Rot. Q'; the channels are 1 'Trans. X"),
+    (["--step", "--model", "direct", "--integrate", "2"], "--integrate applies to the outputs of the inverse"),
+])
+def test_channels_and_options_that_do_not_fit_are_usage_errors_exit_2(tmp_path, examples, args, message):
+    result = run("plot", examples / "Spacecraft1.yaml", *args, "-o", tmp_path / "x.png")
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.startswith(f"satdyn: error: {message}"), result.stderr
+    assert "(see 'satdyn model')" in result.stderr or "(see 'satdyn plot --help')" in result.stderr
+    assert "Traceback" not in result.stderr and len(result.stderr.splitlines()) == 1
+    assert not (tmp_path / "x.png").exists()
 
 
 def test_plot_usage_errors_exit_2(tmp_path, examples, cli):
@@ -86,7 +96,7 @@ def test_plot_usage_errors_exit_2(tmp_path, examples, cli):
 
 def test_set_is_for_sdt_files(examples, cli):
     result = cli("model", examples / "FOUR_CMGs.yaml", "--set", "angles=[10,20,-5,-25]")
-    assert result.returncode == 1
+    assert result.returncode == 2
     assert "--set gives the global variables of an SDT .m data file" in result.stderr
 
 
@@ -148,7 +158,7 @@ def test_demo_only_and_bad_examples_folder(tmp_path, cli):
     assert result.returncode == 0 and "3.4 Example 1" not in result.stdout
     assert "1 figure written" in result.stdout
     result = run("demo", "--only", "nothing")
-    assert result.returncode == 1 and "unknown session 'nothing'" in result.stderr
+    assert result.returncode == 2 and "--only: unknown session 'nothing'" in result.stderr
     result = run("demo", "--examples", tmp_path / "missing")
     assert result.returncode == 1 and "does not exist" in result.stderr and "Traceback" not in result.stderr
 
@@ -161,4 +171,4 @@ def test_plot_sigma_of_sampled_uncertain_parameters(tmp_path, examples):
     result = run("plot", examples / "Spacecraft1.m", "--sigma", "--samples", "20", "-o", out)
     assert result.returncode == 1 and "--samples needs uncertain parameters" in result.stderr
     result = run("plot", examples / "Spacecraft1u.m", "--step", "--samples", "20", "-o", out)
-    assert result.returncode == 1 and "use it with --sigma" in result.stderr
+    assert result.returncode == 2 and "use it with --sigma" in result.stderr

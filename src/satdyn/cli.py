@@ -6,7 +6,8 @@ Commands: ``model`` (summary), ``export`` (matrices to .mat/.npz/.json),
 Carlo over the uncertain parameters, :mod:`satdyn.cli_sample`).
 
 Exit status: 0 on success, 1 for invalid input (the message says what and
-where, without a traceback), 2 for a usage error.
+where, without a traceback), 2 for a usage error (argparse's, and options that
+do not fit together or name no channel: :class:`_UsageError`), 130 for Ctrl-C.
 """
 
 from __future__ import annotations
@@ -215,6 +216,10 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         return _run(args)
+    except _UsageError as err:
+        hint = "" if "(see '" in str(err) else f" (see 'satdyn {args.command} --help')"
+        print(f"satdyn: error: {err}{hint}", file=sys.stderr)
+        return 2
     except SatdynError as err:
         if args.debug:
             raise
@@ -251,7 +256,7 @@ def _load(args):
 
 
 class _UsageError(Exception):
-    """A problem with the command line itself that the argument parser cannot see (exit 1)."""
+    """A problem with the command line itself that the argument parser cannot see (exit 2, as argparse's)."""
 
 
 def _run(args) -> int:
@@ -261,11 +266,7 @@ def _run(args) -> int:
         from .cli_sample import run_sample
 
         return run_sample(args)
-    try:
-        spacecraft, messages = _load(args)
-    except _UsageError as err:
-        print(f"satdyn: error: {err}", file=sys.stderr)
-        return 1
+    spacecraft, messages = _load(args)
     # what the SDT data files print (disp, fprintf), as MATLAB shows it; never into the JSON
     for line in messages:
         print(line, file=sys.stderr if getattr(args, "json", False) else sys.stdout)
@@ -308,7 +309,7 @@ def _export_lft(args, spacecraft) -> Path:
     if not spacecraft.uncertain:
         raise ValueError(f"{args.file}: --lft needs uncertain parameters; the description has none")
     if args.minreal:
-        raise ValueError("--lft writes the full realisation: --minreal does not apply")
+        raise _UsageError("--lft writes the full realisation: --minreal does not apply")
     from .uncertain import uncertain_model
     from .uncertain.export import write_lft
 
@@ -324,21 +325,24 @@ def _unit(signal: str, integrations: int = 0) -> str:
     return "N" if signal.startswith("force") else "N m"
 
 
-def _resolve(items, model, sys_, which: str) -> list[int]:
-    """CLI channels (1-based numbers, labels, signal names) -> 0-based indices of ``sys_``."""
+def _resolve(items, model, sys_, which: str, option: str) -> list[int]:
+    """CLI channels (1-based numbers, labels, signal names) -> 0-based indices of ``sys_``.
+
+    ``option`` is the command-line option that gave them (``--inputs``, ``--channels``), for the message.
+    """
     names = list(sys_.input_labels if which == "inputs" else sys_.output_labels)
     out = []
     for item in items:
         if isinstance(item, int):
             if not 1 <= item <= len(names):
-                raise _UsageError(f"--{which}: channel {item} out of range 1..{len(names)} (see 'satdyn model')")
+                raise _UsageError(f"{option}: channel {item} out of range 1..{len(names)} (see 'satdyn model')")
             out.append(item - 1)
         elif item in model.channels:
             out.append(model.channels.index(item))
         elif item in names:
             out.append(names.index(item))
         else:
-            raise _UsageError(f"--{which}: unknown channel {item!r}; the channels are "
+            raise _UsageError(f"{option}: unknown channel {item!r}; the channels are "
                               + ", ".join(f"{k + 1} {c!r}" for k, c in enumerate(model.channels)))
     return out
 
@@ -348,9 +352,8 @@ def _sigma_structured(args, model, plt) -> int:
     from . import analysis
 
     if args.inputs or args.outputs or args.channels:
-        print("satdyn: error: --inputs/--outputs/--channels need the dense model, which is too large here; "
-              "plot every channel or use the Python API (Model.frequency_response)", file=sys.stderr)
-        return 1
+        raise _UsageError("--inputs/--outputs/--channels need the dense model, which is too large here; "
+                          "plot every channel or use the Python API (Model.frequency_response)")
     data = model.frequency_response_data(model.default_omega(), args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {model.structure.n_states:,} states)"
     fig = analysis.sigma_plot(data, title=args.title or f"Singular values: {source}")
@@ -366,13 +369,14 @@ def _sigma_samples(args, model, plt) -> int:
     from .uncertain import uncertain_model
     from .uncertain.analysis import sigma_envelope
 
-    problem = ("--samples draws singular values: use it with --sigma" if args.kind != "sigma" else
-               f"--samples needs uncertain parameters; {args.file} has none" if not model.spacecraft.uncertain
-               else "--samples must be a positive number" if args.samples < 1 else
-               "--samples plots every channel: --inputs/--outputs/--channels do not apply"
-               if args.inputs or args.outputs or args.channels else None)
-    if problem:
-        print(f"satdyn: error: {problem}", file=sys.stderr)
+    usage = ("--samples draws singular values: use it with --sigma" if args.kind != "sigma" else
+             "--samples must be a positive number" if args.samples < 1 else
+             "--samples plots every channel: --inputs/--outputs/--channels do not apply"
+             if args.inputs or args.outputs or args.channels else None)
+    if usage:
+        raise _UsageError(usage)
+    if not model.spacecraft.uncertain:
+        print(f"satdyn: error: --samples needs uncertain parameters; {args.file} has none", file=sys.stderr)
         return 1
     um = uncertain_model(model.spacecraft, at=_point(args.at))
     env = sigma_envelope(um, n=args.samples, seed=args.seed, omega=model.default_omega(1500), model=args.model)
@@ -403,20 +407,14 @@ def _plot(args, model) -> int:
         else model.direct_model(minimal=args.minreal)
     everything = list(range(1, len(model.channels) + 1))
     time_plot = args.kind in ("impulse", "step")
-    try:
-        chosen_in = args.inputs or args.channels or ([1] if time_plot else everything)
-        chosen_out = args.outputs or args.channels or everything
-        ins = _resolve(chosen_in, model, sys_, "inputs")
-        outs = _resolve(chosen_out, model, sys_, "outputs")
-    except _UsageError as err:
-        print(f"satdyn: error: {err}", file=sys.stderr)
-        return 1
+    chosen_in = args.inputs or args.channels or ([1] if time_plot else everything)
+    chosen_out = args.outputs or args.channels or everything
+    ins = _resolve(chosen_in, model, sys_, "inputs", "--inputs" if args.inputs else "--channels")
+    outs = _resolve(chosen_out, model, sys_, "outputs", "--outputs" if args.outputs else "--channels")
     integrations = (args.integrate if args.integrate is not None else (2 if args.model == "inverse" else 0)) \
         if time_plot else 0
     if integrations and args.model == "direct":
-        print("satdyn: error: --integrate applies to the outputs of the inverse model (accelerations)",
-              file=sys.stderr)
-        return 1
+        raise _UsageError("--integrate applies to the outputs of the inverse model (accelerations)")
     in_names, out_names = list(sys_.input_labels), list(sys_.output_labels)
     sub = sys_[outs, ins]
     for _ in range(integrations):
@@ -466,9 +464,7 @@ def _demo(args) -> int:
     names = args.only or SESSIONS
     unknown = [n for n in names if n not in SESSIONS]
     if unknown:
-        print(f"satdyn: error: unknown session {unknown[0]!r}; the sessions are {', '.join(SESSIONS)}",
-              file=sys.stderr)
-        return 1
+        raise _UsageError(f"--only: unknown session {unknown[0]!r}; the sessions are {', '.join(SESSIONS)}")
     status, figures, skipped = 0, [], []
     for name in names:
         try:

@@ -89,7 +89,7 @@ def run_sample(args) -> int:
     if not out.parent.is_dir():  # before the run, not after it
         return _fail(f"-o: no folder {str(out.parent)!r} to write {out.name} in")
     if args.n is None and args.resume is None:
-        return _fail("-n N (the number of samples) is required, unless --resume continues a run", status=2)
+        raise _UsageError("-n N (the number of samples) is required, unless --resume continues a run")
     previous = MonteCarloResult.load(args.resume) if args.resume is not None else None
     n = args.n if args.n is not None else previous.n_requested
     chunk_size = args.chunk_size or (previous.chunk_size if previous is not None else DEFAULT_CHUNK_SIZE)
@@ -98,12 +98,9 @@ def run_sample(args) -> int:
         left = n - (previous.n // chunk_size * chunk_size if previous is not None else 0)
         scheduler = "local" if left > chunk_size else "serial"
     if args.workers is not None and scheduler != "local":
-        return _fail("--workers sets the size of --scheduler local", status=2)
+        raise _UsageError("--workers sets the size of --scheduler local")
     progress = sys.stderr.isatty() if args.progress is None else args.progress
-    try:
-        spacecraft, messages = _load(args)
-    except _UsageError as err:
-        return _fail(str(err))
+    spacecraft, messages = _load(args)  # _UsageError (--set on a YAML file) exits 2 in satdyn.cli.main
     for line in messages:  # what the SDT data file printed
         print(line)
     if spacecraft.name is None:

@@ -290,7 +290,8 @@ def test_cli_sample_errors(tmp_path, sc1u, examples):
     (["-n", "10", "-o", "r.csv"], 1, "-o: the results are written to an .npz file; got 'r.csv'"),
     (["-n", "10", "-o", "nowhere/r.npz"], 1, "-o: no folder 'nowhere' to write r.npz in"),
     (["-n", "10", "-o", "r.npz", "--workers", "2"], 2, "--workers sets the size of --scheduler local"),
-    (["-n", "10", "-o", "r.npz", "--set", "x=1"], 1, "--set gives the global variables of an SDT .m data file"),
+    (["-n", "10", "-o", "r.npz", "--set", "x=1"], 2, "--set gives the global variables of an SDT .m data file"),
+    (["-o", "r.npz"], 2, "-n N (the number of samples) is required, unless --resume continues a run"),
 ])
 def test_cli_sample_refuses_before_sampling(tmp_path, sc1u, capsys, monkeypatch, args, status, message):
     from satdyn.cli import main
