@@ -22,6 +22,7 @@ MATLAB (SDT)                           satdyn
 ``mod.TotalCg.NominalValue`` (ureal)   ``UncertainMatrix.nominal`` (section 3.9)
 ``translate_dynamic_model(A, B, M)``   :func:`satdyn.transforms.translate_model`
 ``rotate_dynamic_model(M, ang, ax)``   :func:`satdyn.transforms.rotate_model`
+``Spacecraft1`` (the script), ``MB.cg``  ``ws = run('Spacecraft1')``, ``ws.MB.cg``
 ``kinematic_model(A, B)``              :func:`satdyn.kinematic_model`
 ``antisym(v)``                         :func:`satdyn.skew`
 =====================================  ==============================================
@@ -49,7 +50,7 @@ from .kinematics import skew as _skew
 from .transforms import rotate_model, translate_model
 from .uncertain.lft import UncertainMatrix, UncertainSystem
 
-__all__ = ["SdtModel", "Umat", "Uss", "main", "antisym", "kinematic_model", "translate_dynamic_model",
+__all__ = ["SdtModel", "SdtWorkspace", "SdtStruct", "Umat", "Uss", "main", "run", "antisym", "kinematic_model", "translate_dynamic_model",
            "rotate_dynamic_model"]
 
 
@@ -174,6 +175,112 @@ def main(filename: str | Path, **globals: Any) -> SdtModel:
         messages=messages,
         model=model,
     )
+
+
+class SdtWorkspace(dict):
+    """The variables a data file leaves, as MATLAB's workspace after running it as a script.
+
+    A dict of variable name -> value that also reads as attributes (``ws.MB.cg``).
+    Values are Python's: numbers and matrices are 2-D float (or bool) arrays shaped
+    as in MATLAB (``MB.cg`` is 3x1), text is ``str``, a struct is an
+    :class:`SdtStruct` (fields as keys and attributes), a cell array is a list of its
+    elements in MATLAB's linear order (``SA{2}`` is ``ws.SA[1]``), an uncertain
+    parameter is a :class:`satdyn.uncertain.UncertainReal` (its nominal value is
+    ``.nominal``), a matrix holding some is a 2-D object array of floats and those.
+
+    Attributes
+    ----------
+    messages : list of str
+        What the file printed (``disp``, ``fprintf``, the statements without ``;``).
+    """
+
+    messages: list
+
+    def __getattr__(self, name: str):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"the data file left no variable {name!r}; it left "
+                                 f"{', '.join(sorted(self)) or 'none'}") from None
+
+
+class SdtStruct(dict):
+    """A MATLAB struct: its fields as keys, in the order they were created, and as attributes."""
+
+    def __getattr__(self, name: str):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"the struct has no field {name!r}; its fields are "
+                                 f"{', '.join(self) or 'none'}") from None
+
+
+def run(filename: str | Path, **globals: Any) -> SdtWorkspace:
+    """Run a data file as MATLAB runs a script (``>> Spacecraft1``) and return its workspace.
+
+    The guide's sessions run a data file and then read its variables
+    (``Spacecraft1; MB.cg``): ``ws = run("Spacecraft1"); ws.MB.cg``. The file is run
+    by the same safe interpreter as :func:`main`; its sub-files are not run (MATLAB
+    only runs them from ``main``).
+
+    Parameters
+    ----------
+    filename : str or Path
+        The data file, with or without ``.m``.
+    **globals
+        Values of the global variables the file declares (``angles=[10, 20, -5, -25]``).
+
+    Returns
+    -------
+    SdtWorkspace
+        The variables, and ``messages``: what the file printed.
+
+    Raises
+    ------
+    satdyn.MFileError
+        When the file uses a construct outside the supported subset, or fails.
+
+    Examples
+    --------
+    >>> import satdyn
+    >>> ws = run(satdyn.EXAMPLES / "Spacecraft1")
+    >>> ws.MB.cg.ravel().tolist(), ws.nappend, ws.SA[1].Name
+    ([0.0, 0.0, 0.0], 2.0, 'Antenna')
+    """
+    from .legacy.mlang import run_file
+    from .legacy.mlang.globals import Globals
+    from .legacy.mlang.printing import Output
+
+    path = Path(filename)
+    if path.suffix.lower() != ".m":
+        path = path.with_name(path.name + ".m")
+    output = Output()
+    workspace = run_file(path, globals=Globals(globals), output=output)
+    ws = SdtWorkspace({name: _python(value) for name, value in workspace.variables.items()})
+    ws.messages = output.lines()
+    return ws
+
+
+def _python(value):
+    """A value of the interpreter as a Python value (see :class:`SdtWorkspace`)."""
+    from .legacy.mlang.uncertain import to_description
+    from .legacy.mlang.values import Cell, Char, Struct, UMat, UReal
+    from .uncertain import UncertainReal
+
+    if isinstance(value, Char):
+        return value.text if value.codes.shape[0] <= 1 else [row for row in value.text.split("\n")]
+    if isinstance(value, Struct):
+        return SdtStruct({k: _python(v) for k, v in value.fields.items()})
+    if isinstance(value, Cell):
+        return [None if x is None else _python(x) for x in value.items.ravel(order="F")]
+    if isinstance(value, UMat):
+        items = np.empty(value.items.shape, dtype=object)
+        for index, x in np.ndenumerate(value.items):
+            items[index] = UncertainReal.model_validate(to_description(x)) if isinstance(x, UReal) else float(x)
+        return items[0, 0] if items.size == 1 else items
+    if isinstance(value, np.ndarray) and value.size == 1 and value.dtype != bool:
+        return float(value.flat[0])  # MATLAB scalars are 1x1: a number is what a user reads
+    return np.array(value)
 
 
 def _uncertain_main(result) -> SdtModel:

@@ -252,7 +252,7 @@ def test_construct_name_of_refused_functions_and_commands():
     for source, construct in [("eval('x = 1')", "eval"), ("load data.mat", "load"),
                               ("x = load('data.mat');", "load"), ("system('ls');", "system"),
                               ("display(1)", "display"), ("fid = fopen('a.txt');", "fopen"),
-                              ("clear all", "clear")]:
+                              ("clear global", "clear"), ("format long", "format")]:
         with pytest.raises(MFileError) as err:
             run_source(source, "t.m")
         assert err.value.construct == construct, source

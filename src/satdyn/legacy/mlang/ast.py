@@ -169,6 +169,7 @@ class Assign(Stmt):
 
     targets: tuple[Target, ...]
     value: Expr
+    echo: bool = False  # no ';' after it: MATLAB shows the values assigned
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,6 +177,7 @@ class ExprStmt(Stmt):
     """An expression evaluated for display (its value goes to ``ans``)."""
 
     expr: Expr
+    echo: bool = False  # no ';' after it: MATLAB shows the value
 
 
 @dataclass(frozen=True, slots=True)

@@ -50,7 +50,7 @@ REFUSED: dict[str, str] = {
         "eval evalc evalin feval assignin builtin run load save importdata fopen fclose "
         "fread fwrite fgetl fgets fscanf textscan dlmread csvread xlsread readtable readmatrix "
         "system unix dos input keyboard which what cd addpath rmpath path genpath pwd "
-        "dir ls delete mkdir rmdir copyfile movefile getenv setenv clear clc close figure "
+        "dir ls delete mkdir rmdir copyfile movefile getenv setenv figure "
         "plot hold tic toc pause exit quit str2func func2str inline py java javaObject "
         "javaMethod urlread urlwrite webread websave web rand randn randi rng"
     ).split()},
@@ -147,6 +147,19 @@ for _name, _value in (("Inf", math.inf), ("inf", math.inf), ("NaN", math.nan), (
     BUILTINS[_name] = Builtin(_name, _filled(_value), 0, 2)
 
 
+def _logical(args, nargout, budget):
+    v = args[0]
+    if isinstance(v, np.ndarray) and v.dtype != object and not isinstance(v, Char):
+        budget.charge(v.size, "logical()")
+        if v.dtype == bool:
+            return [v.copy()]
+        if np.isnan(v).any():
+            raise EvalError("logical(): NaN cannot be converted to a logical value", "logical")
+        return [v != 0]
+    raise EvalError(f"logical(): conversion to logical from {describe(v)} is not possible", "logical")
+
+
+BUILTINS["logical"] = Builtin("logical", _logical, 1, 1)
 BUILTINS["zeros"] = Builtin("zeros", lambda a, n, b: [np.zeros(_dims(a, "zeros", b))], 0, 3)
 BUILTINS["ones"] = Builtin("ones", lambda a, n, b: [np.ones(_dims(a, "ones", b))], 0, 3)
 BUILTINS["eye"] = Builtin("eye", lambda a, n, b: [np.eye(*_dims(a, "eye", b))], 0, 3)

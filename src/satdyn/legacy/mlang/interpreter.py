@@ -28,7 +28,7 @@ from .builtins import BUILTINS, REFUSED, Builtin
 from .globals import Globals
 from .limits import Budget, EvalError, Limits
 from .parser import parse
-from .printing import Output, disp_text, sprintf
+from .printing import Output, disp_text, display_text, sprintf
 from .values import (
     EMPTY, Cell, Char, Struct, UMat, Value, as_text, describe, shape_of, to_numeric, type_name,
 )
@@ -37,6 +37,10 @@ from .workspace import Position, Workspace
 __all__ = ["Position", "Workspace", "Interpreter", "run_source", "run_file", "read_source"]
 
 _MAX_RECORDED = 1000  # a cell assignment to more elements records the whole cell
+#: Commands a data file may use with command syntax (``clear all``, ``close all``, ``clc``).
+_COMMANDS = frozenset({"clear", "clc", "close"})
+#: ``clear`` forms that reach beyond the file's own variables.
+_CLEAR_REFUSED = frozenset({"global", "functions", "classes", "java", "import", "mex"})
 
 
 def _suggest(name: str, candidates, prefixes: bool = False) -> str:
@@ -98,6 +102,9 @@ class Interpreter:
             "warning": Builtin("warning", self._warning, 1, 256, 0),
             "error": Builtin("error", self._error, 1, 256, 0),
             "exist": Builtin("exist", self._exist, 1, 2, 1),
+            "clear": Builtin("clear", self._clear, 0, 256, 0),
+            "clc": Builtin("clc", lambda args, nargout, budget: [EMPTY], 0, 0, 0),  # the screen: nothing to do
+            "close": Builtin("close", lambda args, nargout, budget: [EMPTY], 0, 256, 0),  # no figures
         }
         self._ends: list[tuple[tuple[int, int], int, int]] = []
         self._eval = {
@@ -159,6 +166,10 @@ class Interpreter:
             for target, value in zip(stmt.targets, values):
                 if target.name != "~":
                     self.assign(target, value)
+            if stmt.echo:  # no ';': MATLAB shows each variable assigned, whole
+                for target in stmt.targets:
+                    if target.name != "~":
+                        self.output.write(display_text(target.name, self.variables[target.name], self.budget))
         elif isinstance(stmt, ast.ExprStmt):
             expr = stmt.expr
             call = None
@@ -176,9 +187,15 @@ class Interpreter:
                 value = values[0]
             else:
                 value = self.eval(expr)
-            if not (isinstance(expr, ast.Name) and expr.name in self.variables):
+            name = expr.name if isinstance(expr, ast.Name) and expr.name in self.variables else "ans"
+            if name == "ans":
                 self.variables["ans"] = value
                 self.workspace.record(("ans",), Position(self.source, stmt.line, stmt.column))
+            if stmt.echo:
+                self.output.write(display_text(name, value, self.budget))
+        elif isinstance(stmt, ast.Command) and stmt.name in _COMMANDS:
+            self.budget.operation()
+            self._call(stmt.name, stmt, (), 0, words=stmt.words.split())
         elif isinstance(stmt, ast.Command):
             reason = REFUSED.get(stmt.name, "is not supported")
             raise self.error(
@@ -481,7 +498,7 @@ class Interpreter:
             return self._call(expr.name, expr, (), nargout)
         raise self.error(f"only a function call can give {nargout} outputs", expr)
 
-    def _call(self, name, node, arg_nodes, nargout, brace=False) -> list[Value]:
+    def _call(self, name, node, arg_nodes, nargout, brace=False, words=None) -> list[Value]:
         if name in REFUSED:
             raise self.error(f"'{name}' {REFUSED[name]}", node, name)
         fn = self._functions.get(name) or BUILTINS.get(name)
@@ -491,7 +508,8 @@ class Interpreter:
         if brace:
             raise self.error(f"'{name}' is a function: it cannot be indexed with '{{}}'", node,
                              name)
-        args = [self.eval(a) for a in arg_nodes]
+        # command syntax (clear a b): the words are char arguments
+        args = [Char.from_text(w) for w in words] if words is not None else [self.eval(a) for a in arg_nodes]
         if not fn.min_args <= len(args) <= fn.max_args:
             expected = (f"{fn.min_args}" if fn.min_args == fn.max_args
                         else f"{fn.min_args} to {fn.max_args}")
@@ -510,6 +528,22 @@ class Interpreter:
             raise self.error(err.message, node, err.construct or name) from None
 
     # -- functions that print or look at the workspace ---------------------------------------
+    def _clear(self, args, nargout, budget):
+        """``clear``, ``clear all``, ``clear variables``, ``clear a b``: remove variables from this file's
+        workspace (a global stays global: what the caller gave is kept, as for a script that ``clear``-s
+        its own variables)."""
+        names = [as_text(a, "clear() argument") for a in args]
+        if any(n.startswith("-") or n in _CLEAR_REFUSED for n in names):
+            bad = next(n for n in names if n.startswith("-") or n in _CLEAR_REFUSED)
+            raise EvalError(f"'clear {bad}' is not supported in a data file (clear, clear all, "
+                            "clear variables or clear NAME ...)", "clear")
+        if not names or names[0] in ("all", "variables"):
+            names = list(self.variables)
+        for name in names:
+            self.workspace.forget(name)
+            self.global_names.discard(name)
+        return [EMPTY]
+
     def _disp(self, args, nargout, budget):
         self.output.write(disp_text(args[0], budget))
         return [EMPTY]

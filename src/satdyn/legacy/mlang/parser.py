@@ -17,6 +17,8 @@ counted and limited by ``Limits.max_depth``, so deep input gives an
 
 from __future__ import annotations
 
+import dataclasses
+
 from ...errors import MFileError
 from . import ast
 from .lexer import Token, tokenize
@@ -142,8 +144,11 @@ class _Parser:
                 return tuple(body)
             if tok.kind == "keyword" and tok.text in terminators:
                 return tuple(body)
-            body.append(self.statement())
+            stmt = self.statement()
             self.end_of_statement()
+            if isinstance(stmt, (ast.Assign, ast.ExprStmt)) and not self.is_op(";"):
+                stmt = dataclasses.replace(stmt, echo=True)
+            body.append(stmt)
 
     def end_of_statement(self) -> None:
         tok = self.tok

@@ -16,6 +16,13 @@ The formats follow MATLAB's documented behaviour:
   columns, other numbers with 4 decimals; uncertain parameters as MATLAB words
   them (``Uncertain real parameter "m" with nominal value 100 and variability
   [-10,10]%.``).
+- a struct shows one field a line, the names right-aligned after 4 blanks, each value
+  in its short form (``100``, ``'Platform'``, ``[0 0 1]`` for a short row,
+  ``[3x1 double]``, ``[1x1 struct]``, ``{1x2 cell}``), as MATLAB R2013a's ``disp``; a
+  cell array shows its elements in that short form, in columns;
+- a statement that does not end with ``;`` shows its result as MATLAB does,
+  ``name =``, a blank line, the value as ``disp`` shows it, a blank line
+  (:func:`display_text`);
 - ``sprintf(format, a, b, ...)`` uses the format again until all the elements of the
   arguments (column by column) are used; a char argument met by ``%s`` is used whole;
   ``%d`` given a non-integer uses ``%e``, as MATLAB does.
@@ -30,9 +37,9 @@ import numpy as np
 
 from . import uncertain
 from .limits import Budget, EvalError
-from .values import Cell, Char, Struct, UMat, Value, describe
+from .values import Cell, Char, Struct, UMat, Value, describe, shape_of
 
-__all__ = ["Output", "num2str", "disp_text", "sprintf"]
+__all__ = ["Output", "num2str", "disp_text", "display_text", "sprintf"]
 
 
 class Output:
@@ -151,9 +158,10 @@ def disp_text(value: Value, budget: Budget) -> str:
     """
     if isinstance(value, Char):
         return "".join(line + "\n" for line in value.text.split("\n")) if value.codes.size else ""
-    if isinstance(value, (Cell, Struct)):
-        raise EvalError(f"disp() of a {describe(value)} is not supported; "
-                        "display numbers or text", "disp")
+    if isinstance(value, Struct):
+        return _struct_text(value, budget)
+    if isinstance(value, Cell):
+        return _cell_text(value, budget)
     if isinstance(value, UMat):
         return uncertain.disp_text(value, budget)
     a = value
@@ -173,6 +181,78 @@ def disp_text(value: Value, budget: Budget) -> str:
             cells = [[_short(float(x)) for x in row] for row in a]
             width = max(10, max(len(c) for row in cells for c in row) + 3)
     return "".join("".join(c.rjust(width) for c in row) + "\n" for row in cells)
+
+
+def display_text(name: str, value: Value, budget: Budget) -> str:
+    """What MATLAB prints for a statement without ``;`` that sets ``name`` to ``value``.
+
+    Examples
+    --------
+    >>> from satdyn.legacy.mlang.limits import Limits
+    >>> display_text("m", np.array([[100.0]]), Budget(Limits()))
+    'm =\n\n   100\n\n'
+    >>> print(display_text("MB", Struct({"Name": Char.from_text("Bus"), "cg": np.zeros((3, 1))}),
+    ...                    Budget(Limits())), end="")
+    MB =
+    <BLANKLINE>
+        Name: 'Bus'
+          cg: [3x1 double]
+    <BLANKLINE>
+    """
+    if isinstance(value, np.ndarray) and value.size == 0:
+        return f"{name} =\n\n     []\n\n"
+    body = disp_text(value, budget)
+    if isinstance(value, np.ndarray) and value.size == 1:
+        body = "   " + body.lstrip(" ")  # a scalar: MATLAB's 3 blanks, not a column
+    return f"{name} =\n\n{body}\n"
+
+
+def _brief(value: Value) -> str:
+    """A value as a struct field or a cell element shows it: short numbers and text in full."""
+    m, n = shape_of(value)
+    if isinstance(value, Char) and m <= 1:
+        return f"'{value.text}'"
+    if isinstance(value, np.ndarray) and value.dtype != object:
+        if value.size == 0:
+            return "[]"
+        if m == 1 and n <= 10:
+            cells = [str(int(x)) if value.dtype == bool else _short_g(float(x)) for x in value.ravel()]
+            return cells[0] if n == 1 else "[" + " ".join(cells) + "]"
+        kind = "logical" if value.dtype == bool else "double"
+        return f"[{m}x{n} {kind}]"
+    if isinstance(value, Struct):
+        return "[1x1 struct]"
+    if isinstance(value, Cell):
+        return f"{{{m}x{n} cell}}"
+    if isinstance(value, UMat):
+        return f"[{m}x{n} ureal]" if (m, n) == (1, 1) else f"[{m}x{n} umat]"
+    return f"[{m}x{n} char]"
+
+
+def _short_g(x: float) -> str:
+    """A number as MATLAB shows it in a struct field: ``100``, ``0.5000``, ``1.0000e-05``."""
+    if _special(x):
+        return _special(x)
+    return str(int(x)) if x == math.floor(x) and abs(x) < 1e9 else _short(x)
+
+
+def _struct_text(value: Struct, budget: Budget) -> str:
+    budget.charge(len(value.fields), "disp()")
+    if not value.fields:
+        return ""
+    width = max(len(k) for k in value.fields)
+    return "".join(f"    {k:>{width}}: {_brief(v)}\n" for k, v in value.fields.items())
+
+
+def _cell_text(value: Cell, budget: Budget) -> str:
+    items = value.items
+    budget.charge(items.size, "disp()")
+    if items.size == 0:
+        return ""
+    cells = [[_brief(np.zeros((0, 0)) if x is None else x) if not isinstance(x, np.ndarray) or x.size != 1
+              else f"[{_short_g(float(x.flat[0]))}]" for x in row] for row in items]
+    width = max(len(c) for row in cells for c in row)
+    return "".join("    " + "    ".join(c.ljust(width) for c in row).rstrip() + "\n" for row in cells)
 
 
 # -- sprintf -------------------------------------------------------------------------------

@@ -59,6 +59,11 @@ class Workspace:
         node.position = position
         node.children = {}
 
+    def forget(self, name: str) -> None:
+        """Remove the variable ``name`` and what was recorded of it (``clear name``)."""
+        self.variables.pop(name, None)
+        self._records.children.pop(name, None)
+
     def position(self, path: PathKey) -> Position | None:
         """Where ``path`` got its value: the record of its longest recorded prefix.
 
