@@ -149,6 +149,9 @@ def test_tutorial_code_runs(examples, monkeypatch, tmp_path):
     namespace = run_python_blocks(examples.parent / "docs" / "tutorial.md", examples, tmp_path, monkeypatch,
                                   min_blocks=10)
     assert namespace["modes_table"](namespace["bf"]).damping.min() > 0
+    # what the page says main shows is in its messages, and printed by the line that prints them
+    assert namespace["sdt"].messages[0] == "Angular configuration: 0 0 0 0"
+    assert "Angular configuration: 0 0 0 0\n" in namespace["_printed"]
 
 
 def test_spacecraft1u_session_lists_the_nine_blocks_and_writes_figure_3_8(tmp_path):
