@@ -166,3 +166,30 @@ def test_spacecraft1u_session_lists_the_nine_blocks_and_writes_figure_3_8(tmp_pa
     assert text.count(", 1 occurrence\n") == 9      # the centre of mass: each parameter once, as in the guide
     assert [p.name for p in r.figures] == ["fig3_8_spacecraft1u_sigma.png"]
     assert r.values["envelope"].values.shape == (40, 9)
+
+
+def echoed_code(result) -> str:
+    """The Python statements a session printed (``>>> `` and ``... `` lines), as a user would copy them."""
+    return "\n".join(line[4:] for line in result.lines if line.startswith((">>> ", "... ")))
+
+
+@pytest.mark.parametrize("name", SESSIONS)
+def test_the_code_a_session_prints_runs_as_printed(name, examples, monkeypatch):
+    """Copy the statements of ``satdyn demo`` and run them in a fresh interpreter's namespace, in the
+    examples folder (MATLAB's current folder): no helper of the session, no undefined name."""
+    import contextlib
+    import io
+
+    (result,) = run_all(None, None, names=[name])
+    assert result.skipped is None
+    code = echoed_code(result)
+    assert code.startswith("import "), code[:80]
+    monkeypatch.chdir(examples)
+    namespace: dict = {}
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        exec(compile(code, f"<{name} transcript>", "exec"), namespace)  # noqa: S102 - our own transcript
+    if name == "fourcmgs":  # the same closed loop as the session's, and the file's message printed
+        assert printed.getvalue().startswith("Angular configuration: 0 0 0 0\n")
+        np.testing.assert_allclose(np.sort_complex(namespace["bf"].poles()),
+                                   np.sort_complex(result.values["closed_loop"].poles()), rtol=1e-8, atol=1e-10)

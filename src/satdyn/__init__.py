@@ -23,6 +23,7 @@ _EXPORTS = {
     "build_model": "model", "Model": "model",
     "build_batch": "batch", "ModelBatch": "batch",
     "load": "description.loading", "loads": "description.loading", "validate": "description.loading",
+    "load_with_messages": "description.loading",
     "skew": "kinematics", "kinematic_model": "kinematics", "rotation_matrix": "kinematics",
     **{name: "description" for name in ("Appendage", "Assembly", "Clamped", "FlexibleBody", "Hub", "Inertia",
                                         "Modes", "Revolute", "RigidBody", "Spacecraft", "SpinningTop")},
@@ -36,7 +37,7 @@ if TYPE_CHECKING:  # for type checkers and IDEs: the same names, imported eagerl
     from .batch import ModelBatch, build_batch
     from .description import (Appendage, Assembly, Clamped, FlexibleBody, Hub, Inertia, Modes, Revolute,
                               RigidBody, Spacecraft, SpinningTop)
-    from .description.loading import load, loads, validate
+    from .description.loading import load, load_with_messages, loads, validate
     from .errors import DescriptionError, MFileError, ModelError, SatdynError, SatdynWarning
     from .kinematics import kinematic_model, rotation_matrix, skew
     from .model import Model, build_model

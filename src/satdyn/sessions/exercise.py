@@ -21,7 +21,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ._common import SessionResult, Transcript, examples_directory, format_vector, session_main
-from .roboticarm import CONFIG, load_arm
+from .roboticarm import CONFIG, _load_echo, load_arm
 
 __all__ = ["run", "CANDIDATES", "find_exercise"]
 
@@ -64,8 +64,9 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = find_exercise(folder)
     if path is None:
         return t.skip(f"the exercise's data file ({', '.join(CANDIDATES[:2])}... .m or .yaml) is not in {folder}")
-    t.cmd(f"spacecraft, printed = load_arm('{path.name}', config={[int(c) for c in CONFIG]})"
-          "\n# global config; mod = main('SpaceRoboticArm')   (Segment6 holding the debris)")
+    t.cmd("import satdyn\nfrom satdyn.analysis import modes_table, sigma_plot")  # the transcript runs as printed
+    t.cmd(_load_echo(path) + "\n# global config; mod = main('SpaceRoboticArm')   (Segment6 holding the debris)\n"
+          "print('\\n'.join(loaded.messages))\nspacecraft = loaded.spacecraft")
     sc, printed = load_arm(path)
     t.out("\n".join(printed))
     model = satdyn.build_model(sc)

@@ -107,8 +107,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     values = t.result.values
 
     # ---------------------------------------------------------------- models
-    t.cmd("spacecraft, printed = load_four_cmgs('FOUR_CMGs.m')       # mod = main('FOUR_CMGs')\n"
-          "model = satdyn.build_model(spacecraft)")
+    t.cmd("import control\nimport numpy as np\nimport satdyn\nfrom satdyn.analysis import append, dcgain, feedback, inv, minreal, modes_table, step_plot")  # the transcript runs as printed
+    t.cmd("loaded = satdyn.load_with_messages('FOUR_CMGs.m')          # mod = main('FOUR_CMGs')\n"
+          "print('\\n'.join(loaded.messages))                           # what the data file prints\n"
+          "model = satdyn.build_model(loaded.spacecraft)")
     spacecraft, printed = load_four_cmgs(path)
     model = satdyn.build_model(spacecraft)
     t.out("\n".join(printed))
@@ -131,8 +133,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     t.cmd("print(modes_table(Mi))                  # damp(Mi): the pulsations of the 3 gyroscopic modes")
     modes = modes_table(mi)
     t.out(modes)
-    t.cmd(f"spacecraft_bis, printed = load_four_cmgs('FOUR_CMGs.m', angles={[int(a) for a in NEW_ANGLES]})"
-          "\n# global angles; angles = [10;20;-5;-25]; mod_bis = main('FOUR_CMGs')")
+    t.cmd(f"loaded_bis = satdyn.load_with_messages('FOUR_CMGs.m', globals={{'angles': {[int(a) for a in NEW_ANGLES]}}})"
+          "\n# global angles; angles = [10;20;-5;-25]; mod_bis = main('FOUR_CMGs')\n"
+          "print('\\n'.join(loaded_bis.messages))\n"
+          "model_bis = satdyn.build_model(loaded_bis.spacecraft)")
     spacecraft_bis, printed = load_four_cmgs(path, NEW_ANGLES)
     model_bis = satdyn.build_model(spacecraft_bis)
     t.out("\n".join(printed))
@@ -143,7 +147,8 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     values.update(inverse=mi, modes=modes, modes_new_angles=modes_bis)
 
     # ---------------------------------------------------------- precession-rate loop
-    t.cmd("integrators = control.ss(0*I7, I7, I7, 0*I7)   # first integrators: rates on the outputs\n"
+    t.cmd("I7 = np.eye(7)\n"
+          "integrators = control.ss(0*I7, I7, I7, 0*I7)   # first integrators: rates on the outputs\n"
           "Gv, removed = minreal(integrators * Mi)        # Gv = minreal((int*eye(7))*Mi)")
     i7, z7 = np.eye(7), np.zeros((7, 7))
     rate_names = ["rate_x", "rate_y", "rate_z"] + [f"gimbal_rate_{k}" for k in range(1, 5)]
@@ -179,9 +184,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     gpv, removed_pv = minreal(append(*sints, np.eye(4)) * bf2)
     out_names = ["angle_x", "rate_x", "angle_y", "rate_y", "angle_z", "rate_z"] + rate_names[3:]
     t.out(f"{removed_pv} states removed.")
-    t.cmd("guidance = np.block([[I3, 0], [0, np.linalg.pinv(J0)]])   # CMG guidance\n"
-          f"bf = feedback(Gpv * guidance * np.diag([1, 1, 1, w, w, w]), np.eye(3), [3, 4, 5], [0, 2, 4])"
-          f"   # w = {ATTITUDE_GAIN:g}\n# bf = feedback(Gpv*diag([1,1,1,w,w,w]),eye(3),[4 5 6],[1 3 5])")
+    t.cmd("guidance = np.block([[np.eye(3), np.zeros((3, 3))], [np.zeros((4, 3)), np.linalg.pinv(J0)]])  # CMGs\n"
+          f"w = {ATTITUDE_GAIN:g}                                       # attitude gain (rad/s per rad)\n"
+          "bf = feedback(Gpv * guidance * np.diag([1, 1, 1, w, w, w]), np.eye(3), [3, 4, 5], [0, 2, 4])\n"
+          "# bf = feedback(Gpv*diag([1,1,1,w,w,w]),eye(3),[4 5 6],[1 3 5])")
     guidance = np.block([[np.eye(3), np.zeros((3, 3))], [np.zeros((4, 3)), np.linalg.pinv(jac)]])
     loop = gpv * guidance * np.diag([1.0, 1.0, 1.0] + [ATTITUDE_GAIN] * 3)
     loop = control.ss(loop.A, loop.B, loop.C, loop.D,

@@ -80,6 +80,14 @@ def load_arm(path: Path, config=CONFIG):
                 + "   (set on the description's joint angles)"]
 
 
+def _load_echo(path: Path) -> str:
+    """The statement that reads the arm at CONFIG, as a user types it (the transcript runs as printed)."""
+    if path.suffix == ".m" and "global config" in path.read_text(encoding="utf-8", errors="replace"):
+        return (f"loaded = satdyn.load_with_messages('{path.name}', "
+                f"globals={{'config': {[int(c) for c in CONFIG]}}})")
+    return f"loaded = satdyn.load_with_messages('{path.name}')   # its own joint angles"
+
+
 def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = None) -> SessionResult:
     """Run the session of section 3.8 (SpaceRoboticArm); skipped when the file is missing.
 
@@ -102,8 +110,9 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = find_file(folder, "SpaceRoboticArm")
     if path is None:
         return t.skip(f"SpaceRoboticArm.m (or .yaml) not found in {folder}")
-    t.cmd(f"spacecraft, printed = load_arm('{path.name}', config={[int(c) for c in CONFIG]})"
-          "\n# global config; mod = main('SpaceRoboticArm')")
+    t.cmd("import satdyn")  # the transcript runs as printed
+    t.cmd(_load_echo(path) + "\n# global config; mod = main('SpaceRoboticArm')\n"
+          "print('\\n'.join(loaded.messages))\nspacecraft = loaded.spacecraft")
     sc, printed = load_arm(path)
     t.out("\n".join(printed))
     model = satdyn.build_model(sc)

@@ -45,6 +45,7 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = examples_directory(examples_dir) / "Spacecraft1.m"
     if not path.is_file():
         return t.skip(f"{path} not found")
+    t.cmd("import satdyn\nfrom satdyn.analysis import dcgain, minreal, modes_table, sigma_plot\nfrom satdyn.sdt import translate_dynamic_model")  # the transcript runs as printed
     t.cmd("model = satdyn.build_model(satdyn.load('Spacecraft1.m'))    # mod = main('Spacecraft1')")
     model = satdyn.build_model(satdyn.load(path))
     t.cmd("Md, removed = minreal(model.direct_model())                 # SDT's main reduces the model")

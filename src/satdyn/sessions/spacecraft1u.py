@@ -51,6 +51,7 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = examples_directory(examples_dir) / "Spacecraft1u.m"
     if not path.is_file():
         return t.skip(f"{path} not found")
+    t.cmd("import numpy as np\nimport satdyn\nfrom satdyn.analysis import sigma_envelope_plot\nfrom satdyn.uncertain import uncertain_model\nfrom satdyn.uncertain.analysis import mode_ranges, sigma_envelope")  # the transcript runs as printed
     t.cmd("um = uncertain_model(satdyn.load('Spacecraft1u.m'))        # mod = main('Spacecraft1u')")
     um = uncertain_model(satdyn.load(path))
     t.cmd("cg = um.mass_properties_lft()['total_cg']                   # mod.TotalCg")

@@ -45,6 +45,7 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = examples_directory(examples_dir) / "Spacecraft2.m"
     if not path.is_file():
         return t.skip(f"{path} not found")
+    t.cmd("import control\nimport satdyn\nfrom satdyn.analysis import impulse_plot, minreal, modes_table")  # the transcript runs as printed
     t.cmd("model = satdyn.build_model(satdyn.load('Spacecraft2.m'))    # mod = main('Spacecraft2')")
     model = satdyn.build_model(satdyn.load(path))
     t.cmd("model.channels                      # mod.liste_IOs: now the dynamic model is 7x7")

@@ -49,6 +49,7 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     path = examples_directory(examples_dir) / "Spacecraft5.m"
     if not path.is_file():
         return t.skip(f"{path} not found")
+    t.cmd("import control\nimport numpy as np\nimport satdyn\nfrom satdyn.analysis import append, minreal, modes_table, sigma_plot")  # the transcript runs as printed
     t.cmd("model = satdyn.build_model(satdyn.load('Spacecraft5.m'))    # mod = main('Spacecraft5')")
     model = satdyn.build_model(satdyn.load(path))
     full = model.direct_model()
@@ -63,7 +64,8 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     t.cmd("print(modes_table(Mi))            # damp(Mi): the gyroscopic mode at low frequency")
     modes = modes_table(mi)
     t.out(modes)
-    t.cmd("rates = append(np.eye(3), control.ss(0*I3, I3, I3, 0*I3))    # integrate the 3 angular accelerations\n"
+    t.cmd("I3 = np.eye(3)\n"
+          "rates = append(I3, control.ss(0*I3, I3, I3, 0*I3))    # integrate the 3 angular accelerations\n"
           "G, removed = minreal(rates * Mi)")
     i3, z3 = np.eye(3), np.zeros((3, 3))
     rates = append(np.eye(3), control.ss(z3, i3, i3, z3))
