@@ -129,3 +129,18 @@ def test_model_and_export_of_an_uncertain_description(examples, tmp_path):
     assert result.returncode == 1
     assert "--lft needs uncertain parameters; the description has none" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_examples_are_copied_as_plain_files_that_run_elsewhere(tmp_path, examples):
+    target = tmp_path / "my examples"
+    result = run("examples", target)
+    assert result.returncode == 0, result.stderr
+    copied = sorted(p.name for p in target.iterdir())
+    assert copied == sorted(p.name for p in examples.iterdir() if p.suffix in (".m", ".yaml"))
+    assert not any(p.is_symlink() for p in target.iterdir())
+    # a copy elsewhere works: the sub-files an example names are beside it
+    result = run("model", target / "FOUR_CMGs.m", cwd=tmp_path)
+    assert result.returncode == 0 and "Angular configuration: 0 0 0 0" in result.stdout, result.stderr
+    again = run("examples", target)
+    assert again.returncode == 2 and "already has" in again.stderr and "--force" in again.stderr
+    assert run("examples", target, "--force").returncode == 0

@@ -111,6 +111,15 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument("--only", metavar="NAME", nargs="+",
                       help="run only these sessions (" + " ".join(SESSIONS) + ")")
     demo.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
+
+    examples = sub.add_parser(
+        "examples", help="copy the example files (the guide's spacecraft, .m and YAML) into a folder",
+        description="Copy the example files shipped with satdyn (the SDT guide's spacecraft as .m data files "
+                    "and YAML descriptions, satdyn.EXAMPLES) into DIR, as plain files: a copy to edit, "
+                    "wherever satdyn is installed. Files already in DIR are kept unless --force.")
+    examples.add_argument("output", metavar="DIR", help="folder to copy them into (created if needed)")
+    examples.add_argument("--force", action="store_true", help="replace files of the same name in DIR")
+    examples.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
     from .cli_sample import add_sample_parser
 
     add_sample_parser(sub)
@@ -262,6 +271,8 @@ class _UsageError(Exception):
 def _run(args) -> int:
     if args.command == "demo":
         return _demo(args)
+    if args.command == "examples":
+        return _copy_examples(args)
     if args.command == "sample":
         from .cli_sample import run_sample
 
@@ -452,6 +463,25 @@ def _plot(args, model) -> int:
     finally:
         plt.close(fig)
     print(f"wrote {args.output}")
+    return 0
+
+
+def _copy_examples(args) -> int:
+    """``satdyn examples DIR``: the example files as plain files (never links) in DIR."""
+    import shutil
+
+    from . import EXAMPLES
+
+    target = Path(args.output)
+    sources = sorted(p for p in EXAMPLES.iterdir() if p.suffix in (".m", ".yaml") and p.is_file())
+    existing = [p.name for p in sources if (target / p.name).exists()]
+    if existing and not args.force:
+        raise _UsageError(f"{target} already has {', '.join(existing[:3])}{' ...' if len(existing) > 3 else ''}: "
+                          "give another folder, or --force to replace them")
+    target.mkdir(parents=True, exist_ok=True)
+    for p in sources:
+        shutil.copyfile(p, target / p.name)  # the content, whatever links lead to it
+    print(f"copied {len(sources)} example files to {target} (run e.g. 'satdyn model {target / 'Spacecraft2.yaml'}')")
     return 0
 
 
