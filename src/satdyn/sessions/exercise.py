@@ -21,7 +21,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ._common import SessionResult, Transcript, examples_directory, format_vector, session_main
-from .roboticarm import CONFIG, _load_echo, load_arm
+from .roboticarm import _load_echo, load_arm
 
 __all__ = ["run", "CANDIDATES", "find_exercise"]
 
