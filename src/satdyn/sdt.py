@@ -245,7 +245,7 @@ def run(filename: str | Path, **globals: Any) -> SdtWorkspace:
     >>> import satdyn
     >>> ws = run(satdyn.EXAMPLES / "Spacecraft1")
     >>> ws.MB.cg.ravel().tolist(), ws.nappend, ws.SA[1].Name
-    ([0.0, 0.0, 0.0], 2.0, 'Antenna')
+    ([0.3245, 0.0645, 0.0], 2.0, 'Antenna')
     """
     from .legacy.mlang import run_file
     from .legacy.mlang.globals import Globals

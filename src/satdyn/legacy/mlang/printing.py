@@ -190,7 +190,7 @@ def display_text(name: str, value: Value, budget: Budget) -> str:
     --------
     >>> from satdyn.legacy.mlang.limits import Limits
     >>> display_text("m", np.array([[100.0]]), Budget(Limits()))
-    'm =\n\n   100\n\n'
+    'm =\\n\\n   100\\n\\n'
     >>> print(display_text("MB", Struct({"Name": Char.from_text("Bus"), "cg": np.zeros((3, 1))}),
     ...                    Budget(Limits())), end="")
     MB =
