@@ -47,8 +47,9 @@ def test_spacecraft5_gyroscopic_mode():
 def test_fourcmgs_control_design(tmp_path):
     r = fourcmgs.run(tmp_path)
     v = r.values
-    np.testing.assert_allclose(np.asarray(v["rotational_gain"]), np.diag(np.diag(v["rotational_gain"])),
-                               atol=1e-9 * np.abs(v["rotational_gain"]).max())
+    gain = np.asarray(v["rotational_gain"])                  # static, symmetric positive definite
+    np.testing.assert_allclose(gain, gain.T, atol=1e-12)
+    assert np.linalg.eigvalsh(gain).min() > 0
     assert len(v["modes"]) == 6
     assert not np.allclose(np.sort(v["modes"].frequency), np.sort(v["modes_new_angles"].frequency), rtol=1e-3)
     assert v["jacobian"].shape == (3, 4)

@@ -1,5 +1,6 @@
 """Uncertain numbers in descriptions: the forms, where they may go, and the errors."""
 
+import re
 import shutil
 
 import numpy as np
@@ -99,13 +100,16 @@ def test_a_sub_file_used_four_times_shares_its_parameter(examples, tmp_path):
     for name in ("FOUR_CMGs.yaml", "dataCMG.yaml"):
         shutil.copy(examples / name, tmp_path / name)
     data = tmp_path / "dataCMG.yaml"
-    data.write_text(data.read_text().replace("spin_rate: 1230.0",
-                                             "spin_rate: {name: Omega, nominal: 1230, percentage: 2}"))
+    spin = satdyn.load(examples / "dataCMG.yaml").appendages[0].body.spin_rate
+    text, found = re.subn(r"spin_rate: [0-9.eE+-]+", f"spin_rate: {{name: Omega, nominal: {spin!r}, percentage: 2}}",
+                          data.read_text())
+    assert found == 1
+    data.write_text(text)
     sc = satdyn.load(tmp_path / "FOUR_CMGs.yaml")
     assert len(sc.uncertain) == 4 and {p.name for p in sc.uncertain.values()} == {"Omega"}
     um = uncertain_model(sc)
     assert len(um.parameters) == 1 and len(um.parameters[0].paths) == 4
-    batch = um.batch(np.array([[1230.0 * 0.98], [1230.0 * 1.02]]))
+    batch = um.batch(np.array([[spin * 0.98], [spin * 1.02]]))
     assert np.all(np.diff(np.abs(batch.poles()).max(axis=-1)) > 0)   # faster wheels, faster gyroscopic modes
 
 

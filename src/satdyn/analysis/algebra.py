@@ -21,7 +21,8 @@ from typing import NamedTuple, Union
 import control
 import numpy as np
 
-__all__ = ["feedback", "append", "minreal", "Reduction", "inv", "dcgain", "as_ss"]
+__all__ = ["feedback", "append", "minreal", "Reduction", "inv", "dcgain", "as_ss", "pbh_margins",
+           "removed_eigenvalues"]
 
 Channels = Union[int, str, Iterable[Union[int, str]], None]
 
@@ -221,19 +222,38 @@ class Reduction(NamedTuple):
         return f"{self.removed} state{'s' if self.removed != 1 else ''} removed."
 
 
+#: Tolerances tried in turn by :func:`minreal` (SLICOT ``tb01pd`` on the balanced model): the
+#: first whose reduction passes the PBH check; 0 is SLICOT's own default ``n^2 eps``.
+MINREAL_TOLERANCES = (np.sqrt(np.finfo(float).eps), 1e-10, 1e-12, 0.0)
+#: A mode is controllable (observable) when ``sigma_min([A - lambda I, B])`` (``[A - lambda I; C]``),
+#: relative to the norm of the balanced ``[A, B]`` (``[A; C]``), exceeds this (the PBH test).
+PBH_TOLERANCE = 1e-9
+
+
 def minreal(sys, tol: float | None = None) -> Reduction:
     """Minimal realisation that keeps the signal names, like MATLAB's ``minreal``.
+
+    The controllability and observability staircase (SLICOT ``tb01pd``,
+    Varga 1981) runs on the model balanced by a diagonal similarity (SLICOT
+    ``tb01id``, the scaling of MATLAB's ``ssbal``), so that its rank
+    decisions do not depend on the units of the states, inputs and outputs.
+    By default, a reduction is accepted only if every mode it removed is
+    uncontrollable or unobservable by the PBH test (Hautus): for each
+    removed eigenvalue ``lambda`` of A, ``[A - lambda I, B]`` or
+    ``[A - lambda I; C]`` is rank deficient, relative to the norms of the
+    balanced model (:data:`PBH_TOLERANCE`). Tolerances are tried from the
+    loosest (``sqrt(eps)``) to SLICOT's default (:data:`MINREAL_TOLERANCES`);
+    so a controllable and observable mode is never removed, however badly
+    scaled the model (a 1e-3 kg m^2 gimbal next to a 10 kg m^2 platform).
 
     Parameters
     ----------
     sys : control.StateSpace or TransferFunction
         The model to reduce.
     tol : float, optional
-        Absolute tolerance of the rank tests of the controllability and
-        observability staircase (SLICOT ``tb01pd``). Default ``sqrt(eps)``
-        times the largest norm of A, B and C, as MATLAB's ``minreal``
-        (python-control's default, ``N^2 eps ||A||``, keeps every state when
-        ``A = 0``, e.g. a block of pure integrators).
+        Force this tolerance of the staircase's rank tests (a lower bound
+        of the reciprocal condition number of its blocks, on the balanced
+        model; 0 for SLICOT's ``n^2 eps``), without the PBH check.
 
     Returns
     -------
@@ -248,17 +268,95 @@ def minreal(sys, tol: float | None = None) -> Reduction:
     >>> red, removed = minreal(g)
     >>> red.nstates, removed, red.input_labels
     (1, 1, ['u'])
+
+    A badly scaled mode (input gain 1e-6) is controllable and stays:
+
+    >>> g = control.ss([[-1, 0], [0, -2]], [[1e-6], [0]], [[1, 1]], 0)
+    >>> minreal(g).removed
+    1
     """
     g = as_ss(sys)
     if g.nstates == 0:
         return Reduction(g, 0)
-    if tol is None:
-        norms = [np.linalg.norm(np.asarray(m, dtype=float)) for m in (g.A, g.B, g.C)]
-        tol = float(np.sqrt(np.finfo(float).eps) * max(norms))
-    red = g.minreal(tol) if tol > 0 else g.minreal()
-    out = control.ss(red.A, red.B, red.C, red.D, inputs=list(g.input_labels), outputs=list(g.output_labels),
+    a = np.asarray(g.A, dtype=float)
+    b = np.asarray(g.B, dtype=float).reshape(g.nstates, g.ninputs)
+    c = np.asarray(g.C, dtype=float).reshape(g.noutputs, g.nstates)
+    if tol is not None:
+        ar, br, cr = _staircase(a, b, c, float(tol))
+    else:
+        for tol_ in MINREAL_TOLERANCES:
+            ar, br, cr = _staircase(a, b, c, tol_)
+            if not _removes_a_minimal_mode(a, b, c, ar):
+                break
+    out = control.ss(ar, br, cr, g.D, inputs=list(g.input_labels), outputs=list(g.output_labels),
                      name=g.name)
     return Reduction(out, g.nstates - out.nstates)
+
+
+def _staircase(a, b, c, tol):
+    """SLICOT tb01pd on the balanced (A, B, C): the minimal part."""
+    from slycot import tb01pd
+
+    n, m, p = a.shape[0], b.shape[1], c.shape[0]
+    bw = np.zeros((n, max(m, p, 1)))
+    bw[:, :m] = b
+    cw = np.zeros((max(m, p, 1), n))
+    cw[:p] = c
+    ar, br, cr, nr = tb01pd(n, m, p, a.copy(), bw, cw, job="M", equil="S", tol=tol)
+    return ar[:nr, :nr], br[:nr, :m], cr[:p, :nr]
+
+
+def _balanced(a, b, c):
+    """(A, B, C) under the diagonal similarity that balances the system matrix [[A, B], [C, 0]]."""
+    from scipy.linalg import matrix_balance
+
+    n, m, p = a.shape[0], b.shape[1], c.shape[0]
+    k = n + max(m, p)
+    s = np.zeros((k, k))
+    s[:n, :n], s[:n, n:n + m], s[n:n + p, :n] = a, b, c
+    _, (scale, _) = matrix_balance(s, permute=False, separate=True)
+    t = scale[:n]
+    return a * (1 / t)[:, None] * t[None, :], b / t[:, None], c * t[None, :]
+
+
+def pbh_margins(a, b, c, eigenvalue) -> tuple[float, float]:
+    """Relative PBH margins of a mode: ``sigma_min([A - lambda I, B])``, ``sigma_min([A - lambda I; C])``.
+
+    Each over the norm of ``[A, B]`` (``[A; C]``) of the balanced model
+    (Hautus test: the mode ``lambda`` is uncontrollable, unobservable, when
+    the first, second is 0).
+    """
+    a, b, c = _balanced(np.asarray(a, dtype=float), np.asarray(b, dtype=float), np.asarray(c, dtype=float))
+    n = a.shape[0]
+    shifted = a - eigenvalue * np.eye(n)
+    ctrb = np.hstack([shifted, b])
+    obsv = np.vstack([shifted, c])
+    scale_c = max(np.linalg.norm(np.hstack([a, b]), 2), abs(eigenvalue), 1e-300)
+    scale_o = max(np.linalg.norm(np.vstack([a, c]), 2), abs(eigenvalue), 1e-300)
+    return (float(np.linalg.svd(ctrb, compute_uv=False)[-1] / scale_c),
+            float(np.linalg.svd(obsv, compute_uv=False)[-1] / scale_o))
+
+
+def removed_eigenvalues(a, a_reduced) -> np.ndarray:
+    """The eigenvalues of ``a`` with no partner among those of ``a_reduced`` (matched one to one)."""
+    full = list(np.linalg.eigvals(a)) if np.size(a) else []
+    kept = list(np.linalg.eigvals(a_reduced)) if np.size(a_reduced) else []
+    scale = max([abs(x) for x in full] + [1.0])
+    for lam in kept:
+        if not full:
+            break
+        k = int(np.argmin([abs(lam - x) for x in full]))
+        if abs(lam - full[k]) <= 1e-6 * scale:
+            full.pop(k)
+    return np.array(full)
+
+
+def _removes_a_minimal_mode(a, b, c, a_reduced) -> bool:
+    """Whether a removed eigenvalue is both controllable and observable by the PBH test."""
+    for lam in removed_eigenvalues(a, a_reduced):
+        if min(pbh_margins(a, b, c, lam)) > PBH_TOLERANCE:
+            return True
+    return False
 
 
 def inv(sys) -> control.StateSpace:
