@@ -131,3 +131,75 @@ def test_dcgain_finite_and_integrators():
 def test_dcgain_of_a_direct_model_is_the_rigid_mass_matrix(examples):
     model = satdyn.build_model(satdyn.load(examples / "Spacecraft1.yaml"))
     np.testing.assert_allclose(dcgain(model.direct_model()), model.mass_matrix, rtol=1e-9, atol=1e-9)
+
+
+def _states_kept_by_the_old_rule(g) -> int:
+    """What minreal kept before: SLICOT tb01pd, unbalanced, tol = sqrt(eps) * max(||A||, ||B||, ||C||)."""
+    from slycot import tb01pd
+
+    a, b, c = (np.asarray(m, dtype=float) for m in (g.A, g.B, g.C))
+    n, m, p = a.shape[0], b.shape[1], c.shape[0]
+    bw, cw = np.zeros((n, max(m, p))), np.zeros((max(m, p), n))
+    bw[:, :m], cw[:p] = b, c
+    tol = float(np.sqrt(np.finfo(float).eps) * max(np.linalg.norm(x) for x in (a, b, c)))
+    return int(tb01pd(n, m, p, a.copy(), bw, cw, job="M", equil="N", tol=tol)[3])
+
+
+def _with_uncontrollable_mode(rng):
+    """Two controllable and observable modes and one uncontrollable (the third state receives no input)."""
+    a = np.array([[-1.0, 0.5, 0.2], [-0.5, -1.0, 0.3], [0.0, 0.0, -4.0]])
+    b = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+    c = rng.normal(size=(2, 3))
+    return a, b, c
+
+
+@pytest.mark.parametrize("state_scale", [1e-6, 1e-3, 1.0, 1e3, 1e6])
+@pytest.mark.parametrize("io_scale", [1e-4, 1.0, 1e4])
+def test_minreal_is_scale_aware(state_scale, io_scale):
+    """Units do not change what minreal removes: states, inputs and outputs scaled by 1e-6..1e6."""
+    rng = np.random.default_rng(7)
+    a, b, c = _with_uncontrollable_mode(rng)
+    t = np.diag([state_scale, 1.0, 1.0 / state_scale])     # x = T z: badly scaled states
+    ti = np.linalg.inv(t)
+    g = control.ss(ti @ a @ t, ti @ b * io_scale, c @ t / io_scale, np.zeros((2, 2)))
+    red, removed = minreal(g)
+    assert removed == 1
+    np.testing.assert_allclose(np.sort_complex(np.linalg.eigvals(red.A)),
+                               np.sort_complex(np.linalg.eigvals(a[:2, :2])), rtol=1e-8)
+    # the absolute tolerance of before (sqrt(eps) * the largest norm of A, B, C, unbalanced)
+    # removed real modes of such models
+    if state_scale == 1e-6 and io_scale == 1.0:
+        assert _states_kept_by_the_old_rule(g) < 2
+
+
+def test_minreal_keeps_the_cmg_null_motion_integrator(examples):
+    """Section 3.7, Gv = minreal(int*Mi): J_g = 0.001 kg m^2 next to a 5 kg m^2 platform (||B|| ~ 1e3).
+
+    The 7 integrators cancel the 6 zeros at 0 of Mi (the hub's 3 angular
+    accelerations, the gimbals' 3 independent ones); the 4th gimbal's
+    null motion keeps its integrator: 13 - 6 = 7 states, the poles of Mi and 0.
+    """
+    from satdyn.sessions.fourcmgs import load_four_cmgs
+
+    spacecraft, _ = load_four_cmgs(examples / "FOUR_CMGs.m")
+    model = satdyn.build_model(spacecraft)
+    md = minreal(model.direct_model()).sys[3:10, 3:10]
+    mi = inv(md)
+    gv_full = control.ss(np.zeros((7, 7)), np.eye(7), np.eye(7), np.zeros((7, 7))) * mi
+    gv, removed = minreal(gv_full)
+    assert removed == 6 and gv.nstates == 7
+    poles = np.linalg.eigvals(gv.A)
+    expected = np.append(np.linalg.eigvals(mi.A), 0.0)
+    np.testing.assert_allclose(np.sort(poles.imag), np.sort(expected.imag), atol=1e-6 * np.abs(expected).max())
+    np.testing.assert_allclose(poles.real, 0.0, atol=1e-9 * np.abs(expected).max())
+    assert _states_kept_by_the_old_rule(gv_full) < 7          # the rule of before removed real dynamics here
+
+
+def test_every_minreal_of_the_suite_is_pbh_checked():
+    from conftest import check_reduction
+
+    assert hasattr(minreal, "__wrapped__")           # tests/conftest.py wraps it, wherever imported
+    g = control.ss([[-1.0, 0.0], [0.0, -2.0]], [[1.0], [1.0]], [[1.0, 1.0]], 0)
+    with pytest.raises(AssertionError, match="controllable and observable by the PBH test"):
+        check_reduction(g, control.ss([[-1.0]], [[1.0]], [[1.0]], 0))
+    check_reduction(g, g)
