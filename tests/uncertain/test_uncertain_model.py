@@ -66,7 +66,9 @@ def assert_lft_matches_builds(um, values, models=("inverse", "direct")):
         for k, v in enumerate(values):
             got = us.close(v).frequency_response(OMEGA).frdata
             scale = np.abs(ref[k]).max(axis=(0, 1))
-            assert np.all(np.abs(got - ref[k]).max(axis=(0, 1)) <= 1e-9 * scale), (model, k)
+            # 1e-8: FOUR_CMGs' gimbals (J_g = 0.001 kg m^2 next to a 5 kg m^2 platform, 5 N m s
+            # rotors) give ||B|| ~ 1e3; two realisations agree to ~1e-9 at the lowest frequency
+            assert np.all(np.abs(got - ref[k]).max(axis=(0, 1)) <= 1e-8 * scale), (model, k)
 
 
 @pytest.mark.parametrize("name", EXAMPLE_FILES)
