@@ -125,7 +125,15 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         type=_global_assignment,
                         help="give a global variable of an SDT .m file (repeatable): a number or a MATLAB "
                              "vector, e.g. --set angles=[10,20,-5,-25]")
+    add_subfile_root(parser)
     parser.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
+
+
+def add_subfile_root(parser: argparse.ArgumentParser) -> None:
+    """``--subfile-root DIR``: widen the folder tree sub-files may come from."""
+    parser.add_argument("--subfile-root", metavar="DIR",
+                        help="folder tree the description's sub-files may come from (default: the folder of "
+                             "FILE; sub-files outside it, or symbolic links leaving it, are refused)")
 
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -240,7 +248,8 @@ def _load(args):
     with_messages = getattr(loading, "load_with_messages", None)
     try:
         if with_messages is not None:
-            result = with_messages(args.file, globals=globals_ or None)
+            result = with_messages(args.file, globals=globals_ or None,
+                                   subfile_root=getattr(args, "subfile_root", None))
             return result.spacecraft, list(result.messages)
         return (loading.load(args.file, globals=globals_) if globals_ else loading.load(args.file)), []
     except TypeError as err:

@@ -12,7 +12,7 @@ import os
 import sys
 from pathlib import Path
 
-from .cli import _AT_HELP, _UsageError, _global_assignment, _load, _point
+from .cli import _AT_HELP, _UsageError, _global_assignment, _load, _point, add_subfile_root
 
 __all__ = ["add_sample_parser", "run_sample"]
 
@@ -64,6 +64,7 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                              "vector, e.g. --set angles=[10,20,-5,-25]")
     sample.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="show a progress bar on stderr (default: when stderr is a terminal)")
+    add_subfile_root(sample)
     sample.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
     return sample
 

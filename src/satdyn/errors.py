@@ -18,6 +18,7 @@ __all__ = [
     "DescriptionError",
     "MFileError",
     "ModelError",
+    "SubfileError",
 ]
 
 
@@ -143,3 +144,12 @@ class MFileError(SatdynError, ValueError):
 class ModelError(SatdynError, ValueError):
     """A model cannot be built or transformed as asked (for instance a
     singular mass matrix seen from a joint, or an unknown reference point)."""
+
+
+class SubfileError(SatdynError, ValueError):
+    """A sub-file named by a description cannot be read: outside the folder tree
+    the description may read from, missing, or not a regular file.
+
+    The readers report it as a problem of the field that names the file
+    (:func:`satdyn.description.files.resolve_subfile`).
+    """

@@ -19,8 +19,10 @@ import yaml
 from pydantic import ValidationError
 
 from ..core.tree import bulk_allocation
-from ..errors import DescriptionError, Problem
+from ..errors import DescriptionError, Problem, SubfileError
 from . import schema
+from .files import resolve_subfile, subfile_root as _subfile_root
+from .safe_yaml import parse_yaml
 from .schema import Spacecraft
 from .uncertain import UncertainReal, extract_uncertain, format_path, inline_uncertain, parse_path, path_problems
 
@@ -44,7 +46,8 @@ def _all_field_names() -> list[str]:
 _FIELD_NAMES = _all_field_names()
 
 
-def load(path: str | Path, globals: Mapping[str, Any] | None = None, **options: Any) -> Spacecraft:
+def load(path: str | Path, globals: Mapping[str, Any] | None = None, *,
+         subfile_root: str | Path | None = None, **options: Any) -> Spacecraft:
     """Read and validate a spacecraft description file.
 
     Parameters
@@ -52,14 +55,20 @@ def load(path: str | Path, globals: Mapping[str, Any] | None = None, **options: 
     path : str or Path
         A YAML file (``.yaml``/``.yml``) or an SDT MATLAB data file (``.m``).
         Sub-files named by the description are resolved beside the file that
-        names them.
+        names them, and must lie in the folder tree of ``path``
+        (:mod:`satdyn.description.files`).
     globals : mapping, optional
         Values of the global variables an SDT ``.m`` file declares (``global
         angles``), e.g. ``{"angles": [10, 20, -5, -25]}``: numbers, lists (a flat
         list is a row vector) or numpy arrays. Only for ``.m`` files: YAML has no
         globals.
+    subfile_root : str or Path, optional
+        A wider folder tree sub-files may come from (symbolic links are followed
+        only inside it); default the folder of ``path``.
     **options
-        Passed to the SDT reader for ``.m`` files (``limits``, ``ignored_fields``).
+        ``limits`` (a :class:`satdyn.legacy.mlang.Limits`: the YAML limits, the
+        number of bodies and everything the SDT reader bounds) and, for ``.m``
+        files, ``ignored_fields``.
 
     Returns
     -------
@@ -81,7 +90,7 @@ def load(path: str | Path, globals: Mapping[str, Any] | None = None, **options: 
     >>> [a.name for a in sc.appendages]
     ['Solar Array', 'Antenna']
     """
-    return load_with_messages(path, globals, **options).spacecraft
+    return load_with_messages(path, globals, subfile_root=subfile_root, **options).spacecraft
 
 
 @dataclass(frozen=True)
@@ -101,8 +110,8 @@ class LoadResult:
     messages: list = field(default_factory=list)
 
 
-def load_with_messages(path: str | Path, globals: Mapping[str, Any] | None = None,
-                       **options: Any) -> LoadResult:
+def load_with_messages(path: str | Path, globals: Mapping[str, Any] | None = None, *,
+                       subfile_root: str | Path | None = None, **options: Any) -> LoadResult:
     """Like :func:`load`, also returning the lines the SDT data files printed.
 
     Examples
@@ -119,19 +128,43 @@ def load_with_messages(path: str | Path, globals: Mapping[str, Any] | None = Non
                              f"(got globals {', '.join(sorted(globals))})")], source=path)
         options = {**options, "globals": dict(globals)}
     messages: list[str] = []
-    spacecraft = _load(path, stack=(), cache={}, options={**options, _MESSAGES: messages})
+    if not path.is_file():
+        what = "is a directory, not a file" if path.is_dir() else "file not found"
+        raise DescriptionError([Problem("", what)], source=path)
+    options = _internal_options(options, _subfile_root(path, subfile_root))
+    options[_MESSAGES] = messages
+    spacecraft = _load(path, stack=(), cache={}, options=options)
     return LoadResult(spacecraft, messages)
 
 
-#: Key of the list collecting printed lines in the options threaded through the loaders.
-_MESSAGES = "_messages"
+#: Keys of the internal state threaded through the loaders with the options:
+#: the lines printed, the sub-file root, the bodies counted so far.
+_MESSAGES, _ROOT, _BODIES = "_messages", "_root", "_bodies"
+_INTERNAL = (_MESSAGES, _ROOT, _BODIES)
 
 
-def loads(text: str, *, source: str = "<string>", base_dir: str | Path | None = None) -> Spacecraft:
-    """Validate a YAML description given as text (sub-files resolved in ``base_dir``)."""
+def _internal_options(options: dict, root: Path) -> dict:
+    from ..legacy.mlang.limits import Limits
+
+    options = dict(options)
+    options.setdefault("limits", None)
+    options["limits"] = options["limits"] or Limits()
+    options[_ROOT] = root
+    options[_BODIES] = [0]
+    return options
+
+
+def loads(text: str, *, source: str = "<string>", base_dir: str | Path | None = None,
+          subfile_root: str | Path | None = None, **options: Any) -> Spacecraft:
+    """Validate a YAML description given as text.
+
+    Sub-files are resolved in ``base_dir`` (default the current folder) and
+    must lie in its folder tree, or in ``subfile_root`` when given.
+    """
     base = Path(base_dir) if base_dir is not None else Path.cwd()
-    data, node = _parse_yaml(text, source)
-    return _from_yaml_data(data, node, source, base, stack=(), cache={}, options={})
+    options = _internal_options(options, _subfile_root(base, subfile_root))
+    data, node = _parse_yaml(text, source, options["limits"])
+    return _from_yaml_data(data, node, source, base, stack=(), cache={}, options=options)
 
 
 def validate(data: Mapping[str, Any], *, source: str | None = None) -> Spacecraft:
@@ -161,16 +194,14 @@ def _load(path: Path, stack: tuple[Path, ...], cache: dict, options: dict) -> Sp
     if resolved in cache:
         return cache[resolved]
     if not path.is_file():
-        raise DescriptionError([Problem("", "file not found")], source=path)
+        what = "is a directory, not a file" if path.is_dir() else "file not found"
+        raise DescriptionError([Problem("", what)], source=path)
     suffix = path.suffix.lower()
     if suffix == ".m":
         result = _load_sdt(path, options)
     elif suffix in (".yaml", ".yml"):
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as err:
-            raise DescriptionError([Problem("", f"cannot read the file ({err})")], source=path) from err
-        data, node = _parse_yaml(text, str(path))
+        text = _read_text(path, options["limits"].max_yaml_bytes)
+        data, node = _parse_yaml(text, str(path), options["limits"])
         result = _from_yaml_data(data, node, str(path), path.parent, (*stack, resolved), cache, options)
     else:
         raise DescriptionError(
@@ -180,63 +211,43 @@ def _load(path: Path, stack: tuple[Path, ...], cache: dict, options: dict) -> Sp
     return result
 
 
+def _read_text(path: Path, limit: int) -> str:
+    """The text of a YAML file, reading no more than the size limit allows."""
+    try:
+        with path.open("rb") as f:
+            data = f.read(limit + 1)
+    except OSError as err:
+        raise DescriptionError([Problem("", f"cannot read the file ({err.strerror or err})")],
+                               source=path) from err
+    if len(data) > limit:
+        raise DescriptionError([Problem("", f"the file is larger than the limit of {limit:,} bytes "
+                                            "(limit max_yaml_bytes)")], source=path)
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        # the bytes are not shown: the file may not be a description at all
+        raise DescriptionError([Problem("", f"is not a UTF-8 text file (invalid byte at offset {err.start})")],
+                               source=path) from None
+
+
 def _load_sdt(path: Path, options: dict) -> Spacecraft:
     from ..legacy.sdt import read_sdt_file
 
-    reader_options = {k: v for k, v in options.items() if k != _MESSAGES}
-    sdt = read_sdt_file(path, **reader_options)
+    reader_options = {k: v for k, v in options.items() if k not in _INTERNAL}
+    sdt = read_sdt_file(path, subfile_root=options.get(_ROOT), **reader_options)
     options.get(_MESSAGES, []).extend(sdt.messages)
     return _validate(sdt.data, source=str(path), locations=sdt.locations)
 
 
-class _UniqueKeyLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
-    """A safe YAML loader (libyaml's parser when available) that refuses duplicate keys instead of
-    dropping one."""
-
-
-def _construct_mapping(loader: yaml.SafeLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
-    loader.flatten_mapping(node)
-    mapping: dict = {}
-    for key_node, value_node in node.value:
-        key = loader.construct_object(key_node, deep=deep)
-        if key in mapping:
-            mark = key_node.start_mark
-            raise yaml.constructor.ConstructorError(
-                None, None, f"duplicate key {key!r} (the first one would be silently lost)", mark
-            )
-        mapping[key] = loader.construct_object(value_node, deep=deep)
-    return mapping
-
-
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
-
-
 class _Nodes:
-    """The YAML node tree of a text, composed only when a problem needs a line number."""
+    """The YAML node tree of a text, for the line numbers of problems."""
 
-    def __init__(self, text: str):
-        self._text = text
-        self._root = None
-
-    @property
-    def root(self) -> yaml.Node:
-        if self._root is None:
-            self._root = yaml.compose(self._text, Loader=_UniqueKeyLoader)
-        return self._root
+    def __init__(self, root: yaml.Node):
+        self.root = root
 
 
-def _parse_yaml(text: str, source: str) -> tuple[Any, _Nodes]:
-    try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
-        node = _Nodes(text)
-    except yaml.MarkedYAMLError as err:
-        mark = err.problem_mark or err.context_mark
-        message = f"invalid YAML: {err.problem or err.context}"
-        line = mark.line + 1 if mark else None
-        column = mark.column + 1 if mark else None
-        raise DescriptionError([Problem("", message, source=source, line=line, column=column)]) from err
-    except yaml.YAMLError as err:
-        raise DescriptionError([Problem("", f"invalid YAML: {err}", source=source)]) from err
+def _parse_yaml(text: str, source: str, limits=None) -> tuple[Any, _Nodes]:
+    data, root = parse_yaml(text, source, limits)
     if data is None:
         raise DescriptionError([Problem("", "the file is empty: expected a mapping with 'hub' and 'appendages'",
                                         source=source)])
@@ -244,7 +255,7 @@ def _parse_yaml(text: str, source: str) -> tuple[Any, _Nodes]:
         raise DescriptionError(
             [Problem("", "the file must contain a mapping with 'hub' and 'appendages'", _type_name(data), source)]
         )
-    return data, node
+    return data, _Nodes(root)
 
 
 def _type_name(value: Any) -> str:
@@ -255,6 +266,7 @@ def _from_yaml_data(
     data: dict, node: yaml.Node | None, source: str, base: Path, stack: tuple, cache: dict, options: dict
 ) -> Spacecraft:
     problems: list[Problem] = []
+    options = {**options, _BODIES: [0]}  # the bodies of this file, its sub-files' counted each use
     data = _resolve_files(data, (), base, source, node, stack, cache, options, problems)
     if problems:
         raise DescriptionError(problems, source=source)
@@ -275,7 +287,12 @@ def _resolve_files(value, loc, base, source, node, stack, cache, options, proble
                 problems.append(_problem((*loc, "file"), "must be a file name", name, source, node))
                 return value
             try:
-                sub = _load(base / name, stack, cache, options)
+                path = resolve_subfile(name, base, options[_ROOT])
+            except SubfileError as err:
+                problems.append(_problem((*loc, "file"), str(err), name, source, node))
+                return value
+            try:
+                sub = _load(path, stack, cache, options)
             except DescriptionError as err:
                 if not err.problems or err.problems[0].path or err.source is None:
                     raise
@@ -283,6 +300,7 @@ def _resolve_files(value, loc, base, source, node, stack, cache, options, proble
                 p = err.problems[0]
                 problems.append(_problem((*loc, "file"), f"{p.message} ({base / name})", None, source, node))
                 return value
+            _charge_bodies(sub, cache, options, (*loc, "file"), source, node)
             dumped = inline_uncertain(sub.model_dump(exclude={"uncertain"}), sub.uncertain)
             return {"type": "assembly", "hub": dumped["hub"], "appendages": dumped["appendages"]}
         return {k: _resolve_files(v, (*loc, k), base, source, node, stack, cache, options, problems)
@@ -291,6 +309,32 @@ def _resolve_files(value, loc, base, source, node, stack, cache, options, proble
         return [_resolve_files(v, (*loc, i), base, source, node, stack, cache, options, problems)
                 for i, v in enumerate(value)]
     return value
+
+
+def _charge_bodies(sub: Spacecraft, cache: dict, options: dict, loc, source, node) -> None:
+    """Count the bodies a sub-file brings into the file using it, before copying them in.
+
+    A file's count is its sub-files' counts (each use counted) plus its own bodies,
+    so the bound holds for the expanded tree of the top file, whatever the fan-out."""
+    key = ("bodies", id(sub))
+    if key not in cache:
+        cache[key] = (sub, _count_bodies(sub))  # the object is kept so that its id stays unique
+    counter = options[_BODIES]
+    counter[0] += cache[key][1]
+    limit = options["limits"].max_bodies
+    if counter[0] > limit:
+        raise DescriptionError([_problem(loc, f"the description has more than {limit:,} bodies once its "
+                                              "sub-files are expanded, each use counted (limit max_bodies)",
+                                         None, source, node)], source=source)
+
+
+def _count_bodies(spacecraft) -> int:
+    count, stack = 0, [spacecraft.appendages]
+    while stack:
+        appendages = stack.pop()
+        count += len(appendages)
+        stack.extend(a.body.appendages for a in appendages if a.body.type == "assembly")
+    return count
 
 
 def _validate(data, *, source=None, node=None, locations=None) -> Spacecraft:
@@ -380,6 +424,11 @@ def _from_pydantic(error: dict, data, source, node, locations) -> Problem:
         value = None
     elif kind in ("model_type", "dict_type", "model_attributes_type"):
         message = "must be a mapping"
+    elif kind == "float_type":
+        message = "must be a number, not true/false" if isinstance(value, bool) else "must be a number"
+    elif kind in ("less_than_equal", "greater_than_equal") and \
+            abs(float(error.get("ctx", {}).get("le", error.get("ctx", {}).get("ge", 0)))) == schema.MAX_MAGNITUDE:
+        message = f"is outside the numeric domain of satdyn (magnitudes up to {schema.MAX_MAGNITUDE:g})"
     if isinstance(value, (dict, list)) and kind == "value_error":
         value = None  # the message already says what was found
     return _problem(loc, message, value, source, node, locations)

@@ -54,9 +54,14 @@ __all__ = [
 ]
 
 
-Real = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+#: The numeric domain: every number of a description is finite and at most this in
+#: magnitude (SI units), so that the products the models are made of stay finite
+#: (a mass times a squared distance, a squared frequency times a mass ...).
+MAX_MAGNITUDE = 1e12
+# strict: true and false (YAML, Python) and numbers written as text are not numbers
+Real = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=-MAX_MAGNITUDE, le=MAX_MAGNITUDE)]
+Positive = Annotated[float, Field(strict=True, gt=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(strict=True, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
 Vector3 = Annotated[list[Real], Field(min_length=3, max_length=3)]
 Name = Annotated[str, Field(min_length=1)]
 

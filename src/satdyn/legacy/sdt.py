@@ -43,7 +43,8 @@ from typing import Any, Iterable
 
 import numpy as np
 
-from ..errors import DescriptionError, MFileError, Problem
+from ..description.files import resolve_subfile, subfile_root as _subfile_root
+from ..errors import DescriptionError, MFileError, Problem, SubfileError
 from .mlang import Budget, Limits, Position, Workspace, read_source, run_source
 from .mlang.globals import Globals
 from .mlang.printing import Output
@@ -104,8 +105,10 @@ class SdtFile:
 
 
 class _Reader:
-    def __init__(self, limits: Limits, ignored: Iterable[str], globals: Any = None):
+    def __init__(self, limits: Limits, ignored: Iterable[str], globals: Any = None,
+                 root: Path | None = None):
         self.limits = limits
+        self.root = root  # the folder tree sub-files may come from
         self.budget = Budget(limits)
         self.ignored = frozenset(ignored)
         try:
@@ -294,6 +297,11 @@ class _Reader:
             f.problem("filename", f"data file not found in {scope.base_dir} "
                       f"(files: {chain_text} -> {name})", name)
             return None, None
+        try:
+            resolve_subfile(path.name, scope.base_dir, self.root or _subfile_root(scope.base_dir))
+        except SubfileError as err:
+            f.problem("filename", str(err), name)
+            return None, None
         resolved = path.resolve()
         if resolved in scope.chain:
             f.problem("filename", f"data files form a cycle: {chain_text} -> {path.name}", name)
@@ -380,7 +388,8 @@ def _find(directory: Path, file_name: str) -> Path | None:
 
 def read_sdt_source(text: str, name: str = "<string>", base_dir: str | Path | None = None, *,
                     globals: dict | None = None, limits: Limits | None = None,
-                    ignored_fields: Iterable[str] = DEFAULT_IGNORED_FIELDS) -> SdtFile:
+                    ignored_fields: Iterable[str] = DEFAULT_IGNORED_FIELDS,
+                    subfile_root: str | Path | None = None) -> SdtFile:
     """Read an SDT data file given as text.
 
     Parameters
@@ -392,13 +401,16 @@ def read_sdt_source(text: str, name: str = "<string>", base_dir: str | Path | No
         (no name for ``"<...>"``).
     base_dir:
         Directory in which sub-files (``SA{i}.filename``) are looked for; without
-        it, sub-files cannot be used.
+        it, sub-files cannot be used. They must lie in its folder tree (symbolic
+        links followed), or in that of ``subfile_root``.
     globals:
         Values of the global variables the files declare (see :func:`read_sdt_file`).
     limits:
         Resource limits of the interpreter (defaults when omitted).
     ignored_fields:
         Fields of ``MB``/``SA{i}`` accepted and ignored (working fields).
+    subfile_root:
+        A wider folder tree sub-files may come from (see :mod:`satdyn.description.files`).
 
     Returns
     -------
@@ -427,22 +439,25 @@ def read_sdt_source(text: str, name: str = "<string>", base_dir: str | Path | No
     'sat.m:6:21: SA{1}.m'
     """
     limits = limits or Limits()
-    reader = _Reader(limits, ignored_fields, globals)
-    workspace = reader.run(text, name)
     base = None if base_dir is None else Path(base_dir)
+    root = None if base is None else _subfile_root(base, subfile_root)
+    reader = _Reader(limits, ignored_fields, globals, root)
+    workspace = reader.run(text, name)
     own = (base / name).resolve() if base is not None and not name.startswith("<") else name
     scope = _Scope(workspace, name, base, (own,), (Path(name).name,))
     return reader.finish(scope, None if name.startswith("<") else Path(name).stem)
 
 
 def read_sdt_file(path: str | Path, *, globals: dict | None = None, limits: Limits | None = None,
-                  ignored_fields: Iterable[str] = DEFAULT_IGNORED_FIELDS) -> SdtFile:
+                  ignored_fields: Iterable[str] = DEFAULT_IGNORED_FIELDS,
+                  subfile_root: str | Path | None = None) -> SdtFile:
     """Read an SDT data file (``.m``) and its sub-files into a description dict.
 
     Parameters
     ----------
     path:
-        The data file.  Sub-files are looked for in its directory.
+        The data file.  Sub-files are looked for in its directory, and must lie in
+        its folder tree (symbolic links followed) or in that of ``subfile_root``.
     globals:
         Values of the global variables the files declare with ``global``, by name:
         numbers, strings, lists (a flat list is a row vector, nested lists are rows
@@ -453,6 +468,8 @@ def read_sdt_file(path: str | Path, *, globals: dict | None = None, limits: Limi
         Resource limits of the interpreter, shared by all the files read.
     ignored_fields:
         Fields of ``MB``/``SA{i}`` accepted and ignored (working fields).
+    subfile_root:
+        A wider folder tree sub-files may come from (see :mod:`satdyn.description.files`).
 
     Returns
     -------
@@ -482,7 +499,7 @@ def read_sdt_file(path: str | Path, *, globals: dict | None = None, limits: Limi
     """
     limits = limits or Limits()
     path = Path(path)
-    reader = _Reader(limits, ignored_fields, globals)
+    reader = _Reader(limits, ignored_fields, globals, _subfile_root(path, subfile_root))
     workspace = reader.load(path)
     scope = _Scope(workspace, str(path), path.parent, (path.resolve(),), (path.name,))
     return reader.finish(scope, path.stem)

@@ -44,6 +44,13 @@ class Limits:
         several times counts each time).
     max_output:
         Characters printed (``disp``, ``fprintf``, ``warning``), all files together.
+    max_yaml_bytes:
+        Size of one YAML description file (characters).
+    max_yaml_nodes:
+        Values (mappings, lists, scalars) of one YAML document once its aliases are
+        expanded, counted before anything is built.
+    max_yaml_depth:
+        Nesting of one YAML document.
     """
 
     max_file_bytes: int = 1_000_000
@@ -57,6 +64,9 @@ class Limits:
     max_file_depth: int = 32
     max_bodies: int = 10_000
     max_output: int = 1_000_000
+    max_yaml_bytes: int = 64_000_000
+    max_yaml_nodes: int = 10_000_000
+    max_yaml_depth: int = 200
 
 
 class EvalError(Exception):
