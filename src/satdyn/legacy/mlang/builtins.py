@@ -451,6 +451,14 @@ def _char_rows(rows: list[str], budget: Budget, what: str) -> Char:
     return Char(codes.reshape(len(rows), width))
 
 
+def _precision(v: Value, name: str) -> int:
+    """A number of significant digits, at most 400 (a double has 17)."""
+    digits = _count(_scalar(v, name, "precision"), name)
+    if digits > 400:
+        raise EvalError(f"{name}(): a precision of {digits} digits is more than 400", name)
+    return digits
+
+
 @builtin("num2str", 1, 2)
 def _num2str(args, nargout, budget):
     if isinstance(args[0], Char):
@@ -461,7 +469,7 @@ def _num2str(args, nargout, budget):
         if isinstance(args[1], Char):
             fmt = as_text(args[1], "num2str() format")
         else:
-            digits = _count(_scalar(args[1], "num2str", "precision"), "num2str")
+            digits = _precision(args[1], "num2str")
             fmt = f"%{max(digits, 1) + 7}.{max(digits, 1)}g" if a.size != 1 else \
                 f"%.{max(digits, 1)}g"
     return [_char_rows(_num2str_rows(a, budget, fmt), budget, "num2str()")]
@@ -477,7 +485,7 @@ def _sprintf_builtin(args, nargout, budget):
 @builtin("mat2str", 1, 2)
 def _mat2str(args, nargout, budget):
     a = _real(args[0], "mat2str")
-    digits = _count(_scalar(args[1], "mat2str", "precision"), "mat2str") if len(args) > 1 else 15
+    digits = _precision(args[1], "mat2str") if len(args) > 1 else 15
     budget.charge(a.size, "mat2str()")
 
     def number(x):

@@ -13,6 +13,7 @@ values by :func:`to_value`, and what the files assign.
 
 from __future__ import annotations
 
+import hashlib
 import re
 from collections.abc import Mapping
 from typing import Any
@@ -75,18 +76,38 @@ def to_value(value: Any, name: str = "value") -> Value:
     return array.astype(float).copy()
 
 
-def value_key(value: Value) -> tuple:
-    """A hashable, exact fingerprint of a value (for the cache of sub-files)."""
+def value_key(value: Value, memo: dict | None = None) -> bytes:
+    """An exact fingerprint of a value (for the cache of sub-files): a BLAKE2 digest.
+
+    Each distinct object is hashed once (``memo``, by identity), so a cell holding the
+    same large array a million times costs one pass over the array, not a million.
+    """
+    memo = {} if memo is None else memo
+    found = memo.get(id(value))
+    if found is not None:
+        return found[1]
+    h = hashlib.blake2b(digest_size=20)
     if isinstance(value, np.ndarray):
-        return ("a", value.dtype.str, value.shape, value.tobytes())
-    if isinstance(value, Char):
-        return ("c", value.codes.shape, value.codes.tobytes())
-    if isinstance(value, Cell):
-        return ("{", value.items.shape,
-                tuple(None if v is None else value_key(v) for v in value.items.ravel(order="F")))
-    if isinstance(value, UMat):  # floats and UReal, both hashable
-        return ("u", value.items.shape, tuple(value.items.ravel(order="F")))
-    return ("s", tuple((k, value_key(v)) for k, v in value.fields.items()))
+        h.update(b"a" + value.dtype.str.encode() + repr(value.shape).encode())
+        h.update(np.ascontiguousarray(value).tobytes())
+    elif isinstance(value, Char):
+        h.update(b"c" + repr(value.codes.shape).encode())
+        h.update(np.ascontiguousarray(value.codes).tobytes())
+    elif isinstance(value, Cell):
+        h.update(b"{" + repr(value.items.shape).encode())
+        for v in value.items.ravel(order="F"):
+            h.update(b"-" if v is None else value_key(v, memo))
+    elif isinstance(value, UMat):  # floats and UReal, both with an exact repr
+        h.update(b"u" + repr(value.items.shape).encode())
+        for v in value.items.ravel(order="F"):
+            h.update(repr(v).encode() + b";")
+    else:
+        h.update(b"s")
+        for k, v in value.fields.items():
+            h.update(k.encode() + b"=" + value_key(v, memo))
+    digest = h.digest()
+    memo[id(value)] = (value, digest)  # the value is kept so that its id stays unique
+    return digest
 
 
 class Globals:
@@ -136,7 +157,8 @@ class Globals:
 
     def key(self) -> tuple:
         """A fingerprint of every value: a sub-file runs again when it differs."""
-        return tuple(sorted((k, value_key(v)) for k, v in self.values.items()))
+        memo: dict = {}
+        return tuple(sorted((k, value_key(v, memo)) for k, v in self.values.items()))
 
     def snapshot(self) -> dict[str, Value]:
         """The current values (values are immutable, a shallow copy suffices)."""

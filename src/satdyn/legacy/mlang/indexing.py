@@ -87,7 +87,7 @@ def end_value(shape: tuple[int, int], k: int, n: int) -> int:
     return 1
 
 
-def read(arr: np.ndarray, args: list) -> np.ndarray:
+def read(arr: np.ndarray, args: list, budget: Budget | None = None) -> np.ndarray:
     """``arr(args{:})``.
 
     Parameters
@@ -96,6 +96,10 @@ def read(arr: np.ndarray, args: list) -> np.ndarray:
         A 2-D array (of any dtype).
     args:
         Index values: arrays or :data:`COLON`.
+    budget:
+        Charged with the elements read, and checked against the element limit
+        before the result is allocated (``a(r, r)`` with ``r`` 30,000 ones would
+        be 9e8 elements).
 
     Returns
     -------
@@ -120,6 +124,8 @@ def read(arr: np.ndarray, args: list) -> np.ndarray:
                 f"element{'s' if size != 1 else ''} ({arr.shape[0]}x{arr.shape[1]})",
                 "index",
             )
+        if budget is not None:
+            budget.charge(pos.size, "index")
         values = arr.ravel(order="F")[pos]
         shape = _index_shape(args[0], pos.size)
         if args[0] is COLON:
@@ -137,6 +143,9 @@ def read(arr: np.ndarray, args: list) -> np.ndarray:
                 f"{arr.shape[0]}x{arr.shape[1]}",
                 "index",
             )
+    if budget is not None:
+        budget.check_elements(rows.size * cols.size, "index")
+        budget.charge(rows.size * cols.size, "index")
     return arr[np.ix_(rows, cols)]
 
 
@@ -217,6 +226,8 @@ def write(
         max(arr.shape[1], int(cols.max()) + 1 if cols.size else 0),
     )
     count = rows.size * cols.size
+    budget.check_elements(count, what)  # repeated indices: more positions than elements
+    budget.charge(count, what)
     _check_count(values, count, what)
     new = _grown(arr, shape, budget, what)
     if count:

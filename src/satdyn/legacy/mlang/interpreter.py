@@ -30,7 +30,7 @@ from .limits import Budget, EvalError, Limits
 from .parser import parse
 from .printing import Output, disp_text, sprintf
 from .values import (
-    EMPTY, Cell, Char, Struct, UMat, Value, as_text, describe, shape_of, to_numeric, type_name,
+    EMPTY, Cell, Char, Struct, UMat, Value, as_text, describe, numel, shape_of, to_numeric, type_name,
 )
 from .workspace import Position, Workspace
 
@@ -339,7 +339,7 @@ class Interpreter:
         values = to_numeric(rhs, "assignment")
         if isinstance(rhs, np.ndarray) and rhs.shape == (0, 0):
             base = EMPTY if current is None else to_numeric(current, "assignment")
-            count = indexing.read(base, args).size if base.size else 0
+            count = indexing.read(base, args, self.budget).size if base.size else 0
             if count:
                 raise EvalError(f"deleting elements ({label}(...) = []) is not supported",
                                 "deletion")
@@ -440,7 +440,7 @@ class Interpreter:
                     f"brace indexing '{{}}' needs a cell array; {_label(target)} is a "
                     f"{type_name(value)}", "brace index",
                 )
-            selected = indexing.read(value.items, args)
+            selected = indexing.read(value.items, args, self.budget)
             if selected.size != 1:
                 raise EvalError(
                     f"{_label(node)} must select exactly one cell; it selects {selected.size} "
@@ -449,14 +449,14 @@ class Interpreter:
             item = selected.flat[0]
             return EMPTY if item is None else item
         if isinstance(value, np.ndarray):
-            return indexing.read(value, args)
+            return indexing.read(value, args, self.budget)
         if isinstance(value, Char):
-            return Char(indexing.read(value.codes, args))
+            return Char(indexing.read(value.codes, args, self.budget))
         if isinstance(value, Cell):
-            return Cell(indexing.read(value.items, args))
+            return Cell(indexing.read(value.items, args, self.budget))
         if isinstance(value, UMat):
-            return uncertain.read(value, args)
-        indexing.read(np.zeros((1, 1)), args)  # checks the index is 1
+            return uncertain.read(value, args, self.budget)
+        indexing.read(np.zeros((1, 1)), args, self.budget)  # checks the index is 1
         return value
 
     def _field(self, node: ast.Field) -> Value:
@@ -504,10 +504,17 @@ class Interpreter:
                 raise self.error(f"{name}() gives no output value", node, name)
             raise self.error(f"{name}() gives at most {fn.max_out} output(s); {nargout} asked",
                              node, name)
+        # every builtin reads its arguments at least once: charged before it runs
+        self.budget.charge(sum(numel(a) for a in args), f"{name}()")
         try:
             return fn.fn(args, nargout, self.budget)
         except EvalError as err:
             raise self.error(err.message, node, err.construct or name) from None
+        except (ArithmeticError, ValueError, np.linalg.LinAlgError) as err:
+            # numpy's own refusal of arguments outside what it can compute (an overflowing
+            # size, an SVD of NaN): the builtin's error, as MATLAB would give one
+            raise self.error(f"{name}(): cannot compute this for these arguments "
+                             f"({_first_line(err)})", node, name) from None
 
     # -- functions that print or look at the workspace ---------------------------------------
     def _disp(self, args, nargout, budget):
@@ -669,3 +676,8 @@ def run_file(path: str | Path, limits: Limits | None = None,
     limits = limits or (budget.limits if budget else Limits())
     return run_source(read_source(path, limits), str(path), limits, budget, globals=globals,
                       output=output)
+
+
+def _first_line(err: Exception) -> str:
+    text = str(err).strip().splitlines()
+    return (text[0] if text else type(err).__name__)[:200]

@@ -214,6 +214,11 @@ def _items(args: list[Value]) -> list:
     return items
 
 
+#: Largest precision of a conversion (a double has 17 significant digits; '%.340f' shows
+#: every digit of the smallest one).
+_MAX_PRECISION = 400
+
+
 def _convert(spec: re.Match, item, width, prec) -> str:
     flags = spec["flags"]
     conv = spec["conv"]
@@ -226,7 +231,7 @@ def _convert(spec: re.Match, item, width, prec) -> str:
         raise AssertionError("unreachable")  # numeric conversions expand the codes
     x = float(item)
     if conv in "sc":
-        if x == math.floor(x) and 0 <= x <= 0x10FFFF:
+        if math.isfinite(x) and x == math.floor(x) and 0 <= x <= 0x10FFFF:
             return _justify(chr(int(x)), flags, width)
         conv, prec = "e", prec  # MATLAB writes a non-integer met by %s with %e
     if conv in "diuoxX":
@@ -292,13 +297,22 @@ def sprintf(fmt: str, args: list[Value], budget: Budget) -> str:
                 if m[key] == "*":
                     if k >= len(items) or isinstance(items[k], Char):
                         raise EvalError("sprintf(): '*' needs a number", "sprintf")
-                    star.append(int(items[k]))
+                    given = float(items[k])
+                    if not math.isfinite(given) or given != math.floor(given):
+                        raise EvalError(f"sprintf(): a '*' {key.replace('prec', 'precision')} must be an "
+                                        f"integer; got {given:g}", "sprintf")
+                    star.append(int(given))
                     k += 1
                 elif m[key] is not None:
                     star.append(int(m[key]))
                 else:
                     star.append(None)
             width, prec = star
+            # charged before formatting: '%*d' with a width of 3e9 would build the string first
+            budget.check_string(size + abs(width or 0), "sprintf()")
+            if prec is not None and prec > _MAX_PRECISION:
+                raise EvalError(f"sprintf(): a precision of {prec} is more than {_MAX_PRECISION} digits",
+                                "sprintf")
             if k < len(items):
                 item = items[k]
                 k += 1

@@ -174,9 +174,9 @@ def as_items(v: Value, what: str) -> np.ndarray:
                     "parameter in one array", "ureal")
 
 
-def read(v: UMat, args: list) -> Value:
+def read(v: UMat, args: list, budget: Budget | None = None) -> Value:
     """``v(args{:})``."""
-    return make(indexing.read(v.items, args))
+    return make(indexing.read(v.items, args, budget))
 
 
 def write(current: Value | None, args: list, rhs: Value, budget: Budget, label: str) -> Value:
@@ -186,7 +186,7 @@ def write(current: Value | None, args: list, rhs: Value, budget: Budget, label: 
                         "ureal")
     base = np.empty((0, 0), dtype=object) if current is None else as_items(current, label)
     if isinstance(rhs, np.ndarray) and rhs.shape == (0, 0):
-        if base.size and indexing.read(base, args).size:
+        if base.size and indexing.read(base, args, budget).size:
             raise EvalError(f"deleting elements ({label}(...) = []) is not supported", "deletion")
         return EMPTY if current is None else current
     new, _ = indexing.write(base, args, as_items(rhs, f"{label}(...) = ..."), budget, label)
