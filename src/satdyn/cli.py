@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import sys
 import warnings
@@ -86,7 +87,7 @@ def _parser() -> argparse.ArgumentParser:
     plot.add_argument("--inputs", metavar="LIST", type=_channel_list, help="input channels (overrides --channels)")
     plot.add_argument("--outputs", metavar="LIST", type=_channel_list,
                       help="output channels (overrides --channels)")
-    plot.add_argument("--tfinal", metavar="T", type=float, help="final time of --impulse/--step (s)")
+    plot.add_argument("--tfinal", metavar="T", type=_duration, help="final time of --impulse/--step (s)")
     plot.add_argument("--integrate", metavar="N", type=int, choices=(0, 1, 2),
                       help="integrate the outputs N times for --impulse/--step (default 2 for the inverse "
                            "model: positions and angles; 0 for the direct model)")
@@ -183,25 +184,55 @@ def _global_assignment(text: str):
         raise argparse.ArgumentTypeError(str(err)) from None
 
 
+#: Longest channel range of --inputs/--outputs/--channels (a model has far fewer channels).
+_MAX_CHANNELS = 100_000
+
+
 def _channel_list(text: str) -> list:
     """``"1,3,5"``, ``"4:10"``, labels or signal names -> a list of ints (1-based) and names."""
     out: list = []
     for item in (x.strip() for x in text.split(",")):
         if not item:
             continue
-        m = re.fullmatch(r"(\d+)\s*:\s*(\d+)", item)
+        m = re.fullmatch(r"(\d{1,9})\s*:\s*(\d{1,9})", item)
         if m:
             lo, hi = int(m.group(1)), int(m.group(2))
             if hi < lo:
                 raise argparse.ArgumentTypeError(f"empty range {item!r}")
+            if hi - lo >= _MAX_CHANNELS:
+                raise argparse.ArgumentTypeError(f"range {item!r} has more than {_MAX_CHANNELS:,} channels")
             out += list(range(lo, hi + 1))
-        elif item.isdigit():
+        elif item.isdigit() and len(item) <= 9:
             out.append(int(item))
         else:
             out.append(item)
     if not out:
         raise argparse.ArgumentTypeError(f"no channel in {text!r}")
     return out
+
+
+def _duration(text: str) -> float:
+    """A finite time > 0 (s)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a time in seconds; got {text!r}") from None
+    if not (math.isfinite(value) and 0 < value <= 1e9):
+        raise argparse.ArgumentTypeError(f"must be a finite time > 0 and at most 1e9 s; got {text!r}")
+    return value
+
+
+def _output_folder(path: str) -> None:
+    """Refuse, before any work, an output file whose folder does not exist."""
+    folder = Path(path).parent
+    if not folder.is_dir():
+        what = "is not a folder" if folder.exists() else "does not exist"
+        raise _UsageError(f"-o {path}: the folder {str(folder)!r} {what}")
+
+
+def _title(args, default: str) -> str:
+    """The figure's title: --title is plain text (its '$' do not start mathematical text)."""
+    return args.title.replace("$", r"\$") if args.title else default
 
 
 def _point(text: str):
@@ -215,16 +246,34 @@ def _point(text: str):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    Whatever goes wrong ends in one line on stderr and status 1: satdyn's own
+    errors (invalid input), an operating-system error, and, as a last line of
+    defence, any other failure of the computation (a numerical failure, memory);
+    ``--debug`` shows the traceback instead. Control characters of what is
+    printed (names, messages of data files) are escaped: a description cannot
+    drive the terminal.
+    """
+    out, err_stream = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = _Escaping(out), _Escaping(err_stream, keep="\n\t\r")
+    try:
+        return _main(argv)
+    finally:
+        sys.stdout, sys.stderr = out, err_stream
+
+
+def _main(argv) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()
         return 2
+    debug = getattr(args, "debug", False)
     try:
         return _run(args)
     except SatdynError as err:
-        if args.debug:
+        if debug:
             raise
         print(f"satdyn: error: {err}", file=sys.stderr)
         return 1
@@ -232,10 +281,61 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except OSError as err:
-        if args.debug:
+        if debug:
             raise
         print(f"satdyn: error: {err}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        if debug:
+            raise
+        print("satdyn: error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as err:  # the last line of defence: no traceback for any input
+        if debug:
+            raise
+        print(f"satdyn: error: {_failure(err)}", file=sys.stderr)
+        return 1
+
+
+def _failure(err: BaseException) -> str:
+    """One line for a failure that is not satdyn's own error."""
+    text = (str(err).strip().splitlines() or [""])[0][:300]
+    kind = type(err).__name__
+    if isinstance(err, MemoryError):
+        return "out of memory (the model is too large for this machine; see the limits in docs/security.md)"
+    if isinstance(err, RecursionError):
+        return "the input nests too deeply to be processed"
+    return (f"the computation failed ({kind}: {text}); the description is probably outside satdyn's numeric "
+            "domain (finite numbers up to 1e12, well-conditioned inertias: see docs/security.md); "
+            "--debug shows the traceback")
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+
+
+def escape_control(text: str, keep: str = "\n\t") -> str:
+    r"""``text`` with its control characters (but those in ``keep``) written as ``\xNN``.
+
+    Examples
+    --------
+    >>> escape_control("Panel\x1b[2J\n")
+    'Panel\\x1b[2J\n'
+    """
+    return _CONTROL.sub(lambda m: m.group() if m.group() in keep else f"\\x{ord(m.group()):02x}", text)
+
+
+class _Escaping:
+    """A text stream whose writes have their control characters escaped."""
+
+    def __init__(self, stream, keep: str = "\n\t"):
+        self._stream = stream
+        self._keep = keep
+
+    def write(self, text: str) -> int:
+        return self._stream.write(escape_control(text, self._keep))
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
 
 
 def _load(args):
@@ -271,6 +371,8 @@ def _run(args) -> int:
 
         return run_sample(args)
     try:
+        if args.command in ("export", "plot"):
+            _output_folder(args.output)
         spacecraft, messages = _load(args)
     except _UsageError as err:
         print(f"satdyn: error: {err}", file=sys.stderr)
@@ -362,7 +464,7 @@ def _sigma_structured(args, model, plt) -> int:
         return 1
     data = model.frequency_response_data(model.default_omega(), args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {model.structure.n_states:,} states)"
-    fig = analysis.sigma_plot(data, title=args.title or f"Singular values: {source}")
+    fig = analysis.sigma_plot(data, title=_title(args, f"Singular values: {source}"))
     fig.savefig(args.output, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {args.output}")
@@ -386,7 +488,7 @@ def _sigma_samples(args, model, plt) -> int:
     um = uncertain_model(model.spacecraft, at=_point(args.at))
     env = sigma_envelope(um, n=args.samples, seed=args.seed, omega=model.default_omega(1500), model=args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {args.samples} samples)"
-    fig = analysis.sigma_envelope_plot(env, which="all", title=args.title or f"Singular values: {source}")
+    fig = analysis.sigma_envelope_plot(env, which="all", title=_title(args, f"Singular values: {source}"))
     fig.savefig(args.output, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {args.output}")
@@ -437,17 +539,17 @@ def _plot(args, model) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         if args.kind == "sigma":
-            fig = analysis.sigma_plot(sub, title=args.title or f"Singular values: {source}")
+            fig = analysis.sigma_plot(sub, title=_title(args, f"Singular values: {source}"))
         elif args.kind == "bode":
             pairs = "diagonal" if len(ins) == len(outs) and (args.inputs is None and args.outputs is None) else "all"
             fig = analysis.bode_plot(sub, pairs=pairs, input_labels=in_labels, output_labels=out_labels,
-                                     title=args.title or f"Bode diagram: {source}")
+                                     title=_title(args, f"Bode diagram: {source}"))
         else:
             unit_in = "impulse" if args.kind == "impulse" else "step"
             plot = analysis.impulse_plot if args.kind == "impulse" else analysis.step_plot
-            title = args.title or (f"{unit_in.capitalize()} response: {source}"
-                                   + (", outputs integrated twice" if integrations == 2 else
-                                      ", outputs integrated once" if integrations == 1 else ""))
+            title = _title(args, f"{unit_in.capitalize()} response: {source}"
+                           + (", outputs integrated twice" if integrations == 2 else
+                              ", outputs integrated once" if integrations == 1 else ""))
             amount = [(f"1 {_unit(in_names[i])} s impulse" if args.kind == "impulse" else
                        f"1 {_unit(in_names[i])} step") + f" on {model.channels[i]}" for i in ins] \
                 if args.model == "inverse" else [f"unit {unit_in} on {lab}" for lab in in_labels]

@@ -8,6 +8,7 @@ exit code). The work is :func:`satdyn.uncertain.montecarlo.monte_carlo`.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from pathlib import Path
@@ -18,19 +19,19 @@ __all__ = ["add_sample_parser", "run_sample"]
 
 
 def _count(text: str) -> int:
-    """A positive integer, also written 1e6 or 1_000_000."""
+    """A positive integer, also written 1e6 or 1_000_000 (at most 1e15: counts, not magnitudes)."""
     try:
         value = float(text.replace("_", "")) if any(c in text for c in "eE.") else int(text.replace("_", ""))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
-    if value != int(value) or value < 1:
-        raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}")
+    if not math.isfinite(value) or value != int(value) or value < 1 or value > 1e15:
+        raise argparse.ArgumentTypeError(f"expected a positive integer up to 1e15; got {text!r}")
     return int(value)
 
 
 def add_sample_parser(sub) -> argparse.ArgumentParser:
     """Add ``sample`` to the subcommands of the ``satdyn`` parser."""
-    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE
+    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MAX_SAMPLES, MAX_WORKERS
 
     sample = sub.add_parser(
         "sample", help="Monte Carlo over the uncertain parameters: modes, peak gain, singular-value envelope",
@@ -54,7 +55,12 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                              "need satdyn installed); default auto: local when the run has more than one chunk, "
                              "else serial")
     sample.add_argument("--workers", type=_count, metavar="W",
-                        help=f"worker processes of --scheduler local (default: one per CPU, {os.cpu_count()} here)")
+                        help=f"worker processes of --scheduler local (default: one per CPU, {os.cpu_count()} here; "
+                             "more only with --oversubscribe)")
+    sample.add_argument("--oversubscribe", action="store_true",
+                        help=f"allow more --workers than CPUs (at most {MAX_WORKERS})")
+    sample.add_argument("--max-samples", type=_count, default=MAX_SAMPLES, metavar="M",
+                        help=f"largest -n accepted (default {MAX_SAMPLES:,}, about 1 GB of results)")
     sample.add_argument("--model", choices=("inverse", "direct"), default="inverse",
                         help="inverse (forces -> accelerations, default) or direct (accelerations -> forces)")
     sample.add_argument("--at", default="G", metavar="POINT", help=_AT_HELP)
@@ -77,7 +83,7 @@ def _fail(message: str, status: int = 1) -> int:
 def run_sample(args) -> int:
     """Run ``satdyn sample``; returns the exit status (SatdynError and OSError go to :func:`satdyn.cli.main`)."""
     from .uncertain.model import uncertain_model
-    from .uncertain.montecarlo import monte_carlo
+    from .uncertain.montecarlo import MAX_WORKERS, monte_carlo
 
     out = Path(args.output)
     if out.suffix.lower() != ".npz":
@@ -89,6 +95,14 @@ def run_sample(args) -> int:
         scheduler = "local" if args.n > args.chunk_size else "serial"
     if args.workers is not None and scheduler != "local":
         return _fail("--workers sets the size of --scheduler local", status=2)
+    if args.n > args.max_samples:  # before reading the description: nothing starts
+        return _fail(f"-n {args.n:,} is more than --max-samples {args.max_samples:,}; raise --max-samples to "
+                     "ask for it", status=2)
+    cpus = os.cpu_count() or 1
+    if args.workers is not None and args.workers > (MAX_WORKERS if args.oversubscribe else cpus):
+        return _fail(f"--workers {args.workers:,} is more than the {cpus} CPUs of this machine; add "
+                     "--oversubscribe to start more" if not args.oversubscribe else
+                     f"--workers {args.workers:,} is more than {MAX_WORKERS} processes", status=2)
     progress = sys.stderr.isatty() if args.progress is None else args.progress
     try:
         spacecraft, messages = _load(args)
@@ -101,7 +115,8 @@ def run_sample(args) -> int:
     umodel = uncertain_model(spacecraft, at=_point(args.at))
     try:
         result = monte_carlo(umodel, args.n, seed=args.seed, chunk_size=args.chunk_size, model=args.model,
-                             scheduler=scheduler, workers=args.workers, progress=progress)
+                             scheduler=scheduler, workers=args.workers, progress=progress,
+                             max_samples=args.max_samples, oversubscribe=args.oversubscribe)
     except KeyboardInterrupt:
         return _fail("interrupted", status=130)
     except ValueError as err:  # ModelError included: no parameters, invalid samples, a bad --scheduler

@@ -20,6 +20,7 @@ from .core.assembly import MassProperties, StructuredModel, mass_properties, str
 from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
 from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
+from .description.schema import MAX_MAGNITUDE
 from .errors import ModelError
 
 __all__ = ["Model", "build_model", "Point", "RIGID_LABELS", "MAX_DENSE_STATES"]
@@ -313,9 +314,15 @@ class Model:
                     f"unknown reference point {key!r}: expected G, O, B, an appendage name"
                     + (f" ({names})" if names else "") + " or coordinates x,y,z")
                 raise ModelError(detail) from None
-        p = np.asarray(at, dtype=float)
+        try:
+            p = np.asarray(at, dtype=float)
+        except (TypeError, ValueError):
+            raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}") from None
         if p.shape not in ((3,), (3, 1)) or not np.all(np.isfinite(p)):
             raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}")
+        if np.abs(p).max() > MAX_MAGNITUDE:
+            raise ModelError(f"a reference point is outside the numeric domain (coordinates up to "
+                             f"{MAX_MAGNITUDE:g} m); got [{', '.join(f'{v:.6g}' for v in p.ravel())}]")
         return p.reshape(3)
 
     def at(self, at: Point) -> Model:

@@ -28,6 +28,9 @@ def inertia_message(matrix: np.ndarray) -> str | None:
     """
     eig = np.linalg.eigvalsh(matrix)
     scale = max(np.abs(eig).max(), 1e-300)
+    if 0 < eig[0] <= TOLERANCE * scale:
+        return (f"inertia is too ill-conditioned: principal moments {_fmt(eig)}, condition number "
+                f"{eig[2] / eig[0]:.3g} (the smallest moment must be more than {TOLERANCE:g} of the largest)")
     if eig[0] <= TOLERANCE * scale:
         return (f"inertia must be positive definite; smallest principal moment {eig[0]:.6g} "
                 f"(principal moments {_fmt(eig)}; check the signs of the products of inertia)")

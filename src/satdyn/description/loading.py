@@ -383,6 +383,10 @@ def _uncertain_specs(data: Mapping, source, node, locations) -> tuple[dict, dict
         if isinstance(spec, UncertainReal):
             specs[format_path(loc)] = spec
             continue
+        if not isinstance(spec, Mapping):
+            problems.append(_problem(loc, "must be an uncertain number {name, nominal, and one of percentage, "
+                                          "range or plusminus}", spec, source, node, locations))
+            continue
         spec = dict(spec)
         spec.setdefault("name", "_".join(str(p) for p in loc))
         try:

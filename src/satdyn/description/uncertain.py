@@ -187,7 +187,9 @@ def path_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple
     """What is wrong with the uncertain parameters of a validated description.
 
     Returns ``(location, message, value)`` triples: a path that names no
-    number of the description, a rotation, or one name defined two ways.
+    number of the description, a rotation, a nominal value that is not the
+    number at its path, one name defined two ways, and, when all paths are
+    sound, a box of ranges that leaves the physical domain (:mod:`.box`).
     """
     problems: list[tuple[tuple, str, Any]] = []
     seen: dict[str, UncertainReal] = {}
@@ -201,13 +203,28 @@ def path_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple
         if message:
             problems.append((loc, message, None))
             continue
+        value = _leaf_value(spacecraft, loc)
+        if abs(value - spec.nominal) > 1e-12 * max(abs(value), abs(spec.nominal), 1e-300):
+            problems.append((loc, f"the nominal value of {spec.name!r} ({spec.nominal:.6g}) differs from the "
+                                  f"number at this path ({value:.6g}): give one value", None))
         if loc[-2:] == ("joint", "angle") and not -360.0 < spec.low <= spec.high < 360.0:
             problems.append((loc, "an uncertain angle must stay within (-360, 360) deg", [spec.low, spec.high]))
         first = seen.setdefault(spec.name, spec)
         if first != spec:
             problems.append((loc, f"parameter {spec.name!r} is defined differently elsewhere "
                                   f"({first.describe()} against {spec.describe()})", None))
+    if not problems:
+        from .box import box_problems
+
+        problems += box_problems(spacecraft, uncertain)
     return problems
+
+
+def _leaf_value(spacecraft, loc: tuple) -> float:
+    obj = spacecraft
+    for part in loc:
+        obj = obj[part] if isinstance(part, int) else getattr(obj, part)
+    return float(obj)
 
 
 def _leaf_problem(spacecraft, loc: tuple) -> str | None:

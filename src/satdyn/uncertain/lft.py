@@ -55,6 +55,12 @@ class _Uncertain:
             d = [p.normalise(x) for p, x in zip(self.parameters, v)]
         if np.ndim(d) != 1:
             raise ModelError(f"give one set of parameter values; got shape {np.shape(d)}")
+        outside = [(p, x) for p, x in zip(self.parameters, np.reshape(d, -1)) if not abs(x) <= 1 + 1e-9]
+        if outside:  # NaN included
+            p, x = outside[0]
+            value = p.low + (p.high - p.low) * (x + 1) / 2
+            raise ModelError(f"{p.name} = {value:.6g} is outside its range [{p.low:.6g}, {p.high:.6g}]: the "
+                             "description is checked physical inside the box only (widen the range there)")
         return {p.name: float(x) for p, x in zip(self.parameters, np.reshape(d, -1))}
 
 

@@ -44,7 +44,7 @@ from .analysis import oscillatory_modes
 from .parameters import random_values
 
 __all__ = ["MonteCarloResult", "monte_carlo", "chunk_plan", "block_size", "FORMAT",
-           "DEFAULT_CHUNK_SIZE", "BLOCK_ELEMENTS"]
+           "DEFAULT_CHUNK_SIZE", "BLOCK_ELEMENTS", "MAX_SAMPLES", "MAX_WORKERS"]
 
 #: The ``format`` entry of the files :meth:`MonteCarloResult.save` writes.
 FORMAT = "satdyn-montecarlo-1"
@@ -402,9 +402,16 @@ class _Combiner:
         return size
 
 
+#: Largest number of samples :func:`monte_carlo` draws unless asked for more.
+MAX_SAMPLES = 10_000_000
+#: Largest number of local worker processes, even when oversubscribing.
+MAX_WORKERS = 1024
+
+
 def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUNK_SIZE, omega=None,
                 model: str = "inverse", scheduler="serial", workers: int | None = None,
-                progress: bool = False) -> MonteCarloResult:
+                progress: bool = False, max_samples: int = MAX_SAMPLES,
+                oversubscribe: bool = False) -> MonteCarloResult:
     """Sample the uncertain parameters and compute the model at each sample.
 
     Samples are uniform in the box of the parameters' ranges. For each, the
@@ -445,6 +452,12 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
     progress : bool
         Draw a progress bar on stderr (in place on a terminal, one line per
         tenth of the run otherwise).
+    max_samples : int
+        Largest ``n`` accepted (default :data:`MAX_SAMPLES`, 10 million: about
+        a gigabyte of results); raise it to ask for more.
+    oversubscribe : bool
+        Allow more local ``workers`` than this machine has CPUs (at most
+        :data:`MAX_WORKERS`).
 
     Returns
     -------
@@ -475,6 +488,16 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
         raise ModelError(f"{umodel.nominal.name or 'the spacecraft'} has no uncertain parameters to sample: "
                          "write a number as {name: MB_m, nominal: 100, percentage: 10} in the description")
     n, chunk_size = _positive_int(n, "n"), _positive_int(chunk_size, "chunk_size")
+    if n > max_samples:
+        raise ValueError(f"n = {n:,} samples is more than max_samples = {max_samples:,}: give a larger "
+                         "max_samples (--max-samples) to ask for it")
+    if workers is not None:
+        workers = _positive_int(workers, "workers")
+        cpus = os.cpu_count() or 1
+        if workers > (MAX_WORKERS if oversubscribe else cpus):
+            raise ValueError(f"workers = {workers:,} is more than the {cpus} CPUs of this machine; pass "
+                             "oversubscribe=True (--oversubscribe) to start more" if not oversubscribe else
+                             f"workers = {workers:,} is more than {MAX_WORKERS} worker processes")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be an integer >= 0; got {seed!r}")
     if model not in ("inverse", "direct"):
@@ -516,6 +539,25 @@ def monte_carlo(umodel, n: int, *, seed: int = 0, chunk_size: int = DEFAULT_CHUN
         nominal_mode_frequency=nominal_f[0, :n_modes], nominal_mode_damping=nominal_z[0, :n_modes])
 
 
+def _reachable(address: str, timeout: float = 5.0) -> None:
+    """Fail at once, with the reason, when nothing listens at a ``tcp://host:port`` address
+    (Dask would retry until its 20 s timeout)."""
+    import socket
+    from urllib.parse import urlsplit
+
+    try:
+        parts = urlsplit(address if "://" in address else "tcp://" + address)
+        host, port = parts.hostname, parts.port
+    except ValueError as err:
+        raise ValueError(f"scheduler: {address!r} is not an address such as tcp://host:8786 ({err})") from None
+    if parts.scheme not in ("tcp", "tls") or not host or port is None:
+        return  # other transports (inproc, ucx ...): left to Dask
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except OSError as err:
+        raise ModelError(f"cannot reach the Dask scheduler at {address}: {err.strerror or err}") from None
+
+
 def _positive_int(value, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
         raise ValueError(f"{name} must be an integer >= 1; got {value!r}")
@@ -540,6 +582,7 @@ def _distributed(scheduler, workers, payload, plan, combiner, progress, **argume
             client = stack.enter_context(distributed.Client(cluster))
             where = f"local cluster, {n_workers} worker process{'es' if n_workers != 1 else ''}"
         elif isinstance(scheduler, str) and ":" in scheduler:
+            _reachable(scheduler)
             client = stack.enter_context(distributed.Client(scheduler, timeout="20s"))
             where = f"Dask scheduler {scheduler}"
         else:

@@ -120,12 +120,22 @@ def as_values(parameters, values, defaults=None) -> np.ndarray:
         defaults = [p.nominal for p in parameters] if defaults is None else defaults
         arrays = [np.asarray(values.get(p.name, x), dtype=float) for p, x in zip(parameters, defaults)]
         shape = np.broadcast_shapes(*(a.shape for a in arrays)) if arrays else ()
-        return np.stack([np.broadcast_to(a, shape) for a in arrays], axis=-1)
+        out = np.stack([np.broadcast_to(a, shape) for a in arrays], axis=-1)
+        _finite(out, names)
+        return out
     values = np.asarray(values, dtype=float)
     if values.shape[-1:] != (len(parameters),):
         raise ModelError(f"parameter values must end with one entry per parameter ({len(parameters)}: "
                          f"{', '.join(names)}); got shape {values.shape}")
+    _finite(values, names)
     return values
+
+
+def _finite(values: np.ndarray, names: list) -> None:
+    bad = ~np.isfinite(values)
+    if bad.any():
+        k = int(np.argwhere(bad)[0][-1])
+        raise ModelError(f"parameter {names[k]} must be a finite number; got {values[bad][0]}")
 
 
 def random_values(parameters, n: int, rng: np.random.Generator) -> np.ndarray:
