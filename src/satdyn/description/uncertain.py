@@ -155,7 +155,7 @@ def extract_uncertain(data: Any, loc: tuple = ()) -> tuple[Any, dict[tuple, Any]
     found: dict[tuple, Any] = {}
 
     def walk(value, here):
-        if _is_spec(value):
+        if _is_spec(value) and value is not data:  # the description itself is not a number
             found[here] = value
             return value.nominal if isinstance(value, UncertainReal) else value["nominal"]
         if isinstance(value, dict):
