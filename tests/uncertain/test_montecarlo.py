@@ -13,7 +13,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 
 import satdyn
 from satdyn.core.frequency import direct_response
-from satdyn.errors import ModelError
+from satdyn.errors import DescriptionError, ModelError
 from satdyn.uncertain.model import uncertain_model
 from satdyn.uncertain.montecarlo import FORMAT, MonteCarloResult, monte_carlo
 from satdyn.uncertain.parameters import random_values
@@ -218,9 +218,10 @@ def test_errors(umodel, sc1u, examples):
     with pytest.raises(ValueError, match="n must be an integer >= 1"):
         monte_carlo(umodel, 0)
     bad = sc1u.read_text().replace("percentage: 10", "range: [-10, 110]", 1)  # MB_m may go negative
-    with pytest.raises(ModelError, match=r"check the ranges of the uncertain parameters:\n"
-                                         r"  hub \(sample \d+\): mass must be > 0; got -"):
-        monte_carlo(satdyn.loads(bad), 300, chunk_size=100, omega=OMEGA)
+    # refused when the description is read, before any sample is drawn
+    with pytest.raises(DescriptionError, match=r"hub\.mass: the uncertain range leaves the physical domain: "
+                                               r"at MB_m = -10 \(its low end\) the mass is not > 0"):
+        satdyn.loads(bad)
 
 
 # ---------------------------------------------------------------------- satdyn sample

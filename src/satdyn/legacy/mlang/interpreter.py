@@ -504,8 +504,9 @@ class Interpreter:
                 raise self.error(f"{name}() gives no output value", node, name)
             raise self.error(f"{name}() gives at most {fn.max_out} output(s); {nargout} asked",
                              node, name)
-        # every builtin reads its arguments at least once: charged before it runs
-        self.budget.charge(sum(numel(a) for a in args), f"{name}()")
+        # every builtin reads its arguments at least once: charged before it runs, a cell's
+        # and a text's elements at the cost of the Python steps that visit them one by one
+        self.budget.charge(sum(numel(a) * _VISIT_COST.get(type(a), 1) for a in args), f"{name}()")
         try:
             return fn.fn(args, nargout, self.budget)
         except EvalError as err:
@@ -676,6 +677,12 @@ def run_file(path: str | Path, limits: Limits | None = None,
     limits = limits or (budget.limits if budget else Limits())
     return run_source(read_source(path, limits), str(path), limits, budget, globals=globals,
                       output=output)
+
+
+#: Work charged per element of a builtin's argument: numpy arrays 1, the elements that
+#: builtins visit in Python (cells, the characters of a text) about as much as that many
+#: numpy element operations.
+_VISIT_COST = {Cell: 100, Char: 10}
 
 
 def _first_line(err: Exception) -> str:
