@@ -24,8 +24,10 @@ def _count(text: str) -> int:
         value = float(text.replace("_", "")) if any(c in text for c in "eE.") else int(text.replace("_", ""))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
-    if not math.isfinite(value) or value != int(value) or value < 1 or value > 1e15:
+    if not math.isfinite(value) or value > 1e15:
         raise argparse.ArgumentTypeError(f"expected a positive integer up to 1e15; got {text!r}")
+    if value != int(value) or value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}")
     return int(value)
 
 
