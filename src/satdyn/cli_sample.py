@@ -8,21 +8,24 @@ exit code). The work is :func:`satdyn.uncertain.montecarlo.monte_carlo`.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from pathlib import Path
 
-from .cli import _AT_HELP, _UsageError, _global_assignment, _load, _point
+from .cli import _AT_HELP, _UsageError, _global_assignment, _load, _point, add_subfile_root
 
 __all__ = ["add_sample_parser", "run_sample"]
 
 
 def _count(text: str) -> int:
-    """A positive integer, also written 1e6 or 1_000_000."""
+    """A positive integer, also written 1e6 or 1_000_000 (at most 1e15: counts, not magnitudes)."""
     try:
         value = float(text.replace("_", "")) if any(c in text for c in "eE.") else int(text.replace("_", ""))
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}") from None
+    if not math.isfinite(value) or value > 1e15:
+        raise argparse.ArgumentTypeError(f"expected a positive integer up to 1e15; got {text!r}")
     if value != int(value) or value < 1:
         raise argparse.ArgumentTypeError(f"expected a positive integer; got {text!r}")
     return int(value)
@@ -30,7 +33,7 @@ def _count(text: str) -> int:
 
 def add_sample_parser(sub) -> argparse.ArgumentParser:
     """Add ``sample`` to the subcommands of the ``satdyn`` parser."""
-    from .uncertain.results import DEFAULT_CHUNK_SIZE  # not montecarlo: 'satdyn --help' stays light
+    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MAX_SAMPLES, MAX_WORKERS
 
     sample = sub.add_parser(
         "sample", help="Monte Carlo over the uncertain parameters: modes, peak gain, singular-value envelope",
@@ -58,7 +61,12 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                              "need satdyn installed); default auto: local when the run has more than one chunk, "
                              "else serial")
     sample.add_argument("--workers", type=_count, metavar="W",
-                        help=f"worker processes of --scheduler local (default: one per CPU, {os.cpu_count()} here)")
+                        help=f"worker processes of --scheduler local (default: one per CPU, {os.cpu_count()} here; "
+                             "more only with --oversubscribe)")
+    sample.add_argument("--oversubscribe", action="store_true",
+                        help=f"allow more --workers than CPUs (at most {MAX_WORKERS})")
+    sample.add_argument("--max-samples", type=_count, default=MAX_SAMPLES, metavar="M",
+                        help=f"largest -n accepted (default {MAX_SAMPLES:,}, about 1 GB of results)")
     sample.add_argument("--model", choices=("inverse", "direct"), default=None,
                         help="inverse (forces -> accelerations, default) or direct (accelerations -> forces)")
     sample.add_argument("--at", default="G", metavar="POINT", help=_AT_HELP)
@@ -68,6 +76,7 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                              "vector, e.g. --set angles=[10,20,-5,-25]")
     sample.add_argument("--progress", action=argparse.BooleanOptionalAction, default=None,
                         help="show a progress bar on stderr (default: when stderr is a terminal)")
+    add_subfile_root(sample)
     sample.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
     return sample
 
@@ -81,7 +90,7 @@ def run_sample(args) -> int:
     """Run ``satdyn sample``; returns the exit status (SatdynError and OSError go to :func:`satdyn.cli.main`)."""
     from .errors import RunInterrupted
     from .uncertain.model import uncertain_model
-    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MonteCarloResult, monte_carlo
+    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MAX_WORKERS, MonteCarloResult, monte_carlo
 
     out = Path(args.output)
     if out.suffix.lower() != ".npz":
@@ -99,6 +108,14 @@ def run_sample(args) -> int:
         scheduler = "local" if left > chunk_size else "serial"
     if args.workers is not None and scheduler != "local":
         raise _UsageError("--workers sets the size of --scheduler local")
+    if (args.n or 0) > args.max_samples:  # before reading the description: nothing starts
+        return _fail(f"-n {args.n:,} is more than --max-samples {args.max_samples:,}; raise --max-samples to "
+                     "ask for it", status=2)
+    cpus = os.cpu_count() or 1
+    if args.workers is not None and args.workers > (MAX_WORKERS if args.oversubscribe else cpus):
+        return _fail(f"--workers {args.workers:,} is more than the {cpus} CPUs of this machine; add "
+                     "--oversubscribe to start more" if not args.oversubscribe else
+                     f"--workers {args.workers:,} is more than {MAX_WORKERS} processes", status=2)
     progress = sys.stderr.isatty() if args.progress is None else args.progress
     spacecraft, messages = _load(args)  # _UsageError (--set on a YAML file) exits 2 in satdyn.cli.main
     for line in messages:  # what the SDT data file printed
@@ -108,7 +125,8 @@ def run_sample(args) -> int:
     umodel = uncertain_model(spacecraft, at=_point(args.at))
     try:
         result = monte_carlo(umodel, n, seed=args.seed, chunk_size=args.chunk_size, model=args.model,
-                             scheduler=scheduler, workers=args.workers, progress=progress, resume=previous)
+                             scheduler=scheduler, workers=args.workers, progress=progress, resume=previous,
+                             max_samples=args.max_samples, oversubscribe=args.oversubscribe)
     except RunInterrupted as err:
         return _interrupted(args, out, err.partial, n, chunk_size)
     except ValueError as err:  # ModelError included: no parameters, invalid samples, a bad --scheduler

@@ -19,6 +19,7 @@ __all__ = [
     "MFileError",
     "ModelError",
     "RunInterrupted",
+    "SubfileError",
 ]
 
 
@@ -158,3 +159,10 @@ class RunInterrupted(KeyboardInterrupt):
     def __init__(self, message: str, partial: Any = None):
         super().__init__(message)
         self.partial = partial
+class SubfileError(SatdynError, ValueError):
+    """A sub-file named by a description cannot be read: outside the folder tree
+    the description may read from, missing, or not a regular file.
+
+    The readers report it as a problem of the field that names the file
+    (:func:`satdyn.description.files.resolve_subfile`).
+    """

@@ -16,9 +16,10 @@ from typing import TYPE_CHECKING, Sequence, Union
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
-from .core.frequency import direct_response, inverse_response
-from .core.realization import direct_matrices, inverse_matrices, mode_groups
+from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
+from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
+from .description.schema import MAX_MAGNITUDE
 from .errors import ModelError
 
 if TYPE_CHECKING:
@@ -74,7 +75,8 @@ def build_model(spacecraft, at: Point = "G") -> Model:
     tree = place(*flatten(spacecraft))
     moments = subtree_moments(tree)
     props = mass_properties(tree, moments)
-    model = Model(spacecraft, tree, props, structured_model(tree, np.zeros(3), moments), "O")
+    structure = ported_model(tree) if has_ports(tree) else structured_model(tree, np.zeros(3), moments)
+    model = Model(spacecraft, tree, props, structure, "O")
     model._check_definite()
     return model.at(at)
 
@@ -161,11 +163,14 @@ class Model:
         """Names of the states of the (non-minimal) realisation."""
         ids = _unique_ids([identifier(p.split("/", 1)[-1]) for p in self.tree.paths])
         names = []
-        for body, idx in mode_groups(self.structure):
+        structured = getattr(self.structure, "extended", self.structure)
+        for body, idx in mode_groups(structured):
             names += [f"{ids[body]}_eta{k + 1}" for k in range(len(idx))]
             names += [f"{ids[body]}_deta{k + 1}" for k in range(len(idx))]
         for body in self.tree.spinner_body:
             names += [f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"]
+        internal = [identifier(label) for label in getattr(self.structure, "internal_labels", ())]
+        names += [f"q_{i}" for i in internal] + [f"dq_{i}" for i in internal]
         return tuple(names)
 
     # ---------------------------------------------------------- models
@@ -191,13 +196,33 @@ class Model:
                          name=f"{identifier(self.name)}_direct")
         return _minimal(sys) if minimal else sys
 
-    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
+    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES, *,
+                      points: Sequence = (), attitude: bool = False) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.
 
         The exact inverse of :meth:`direct_model` (SDT's ``InverseTotalModel``).
         Its poles are the modes of the free-floating spacecraft.
+
+        Parameters
+        ----------
+        points : sequence, optional
+            Extra outputs: the linear and angular accelerations (R_b) of points, each a port of a
+            flexible body (``"Mast/tip"``), a body's name (its anchor) or ``(body, [x, y, z])`` (a
+            point of a rigid body, in its frame from its anchor); labelled ``Trans. X <point>`` ...
+            ``Rot. Z <point>`` (see :mod:`satdyn.outputs`).
+        attitude : bool, optional
+            Add the hub's rate and small-angle attitude (``Rate X <hub>``, ``Angle X <hub>``),
+            the integrals of its angular acceleration.
         """
         self._check_dense(max_states)
+        if points or attitude:
+            from .outputs import inverse_with_outputs
+
+            sys = inverse_with_outputs(self, points, attitude)
+            if minimal:
+                labels, sys = sys.output_labels_sdt, _minimal(sys)
+                sys.output_labels_sdt = labels
+            return sys
         sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
                          outputs=list(self.acceleration_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_inverse")
@@ -215,6 +240,15 @@ class Model:
         )
 
     # ---------------------------------------------------------- frequency responses
+    def point_response(self, omega, points: Sequence) -> np.ndarray:
+        """Accelerations of points (see :meth:`inverse_model`) per unit force at the reference point.
+
+        Returns an array (6 x len(points), channels, len(omega)), from the structured form.
+        """
+        from .outputs import point_response
+
+        return point_response(self, omega, points)
+
     def frequency_response(self, omega, model: str = "inverse") -> np.ndarray:
         """Frequency response of the direct or inverse model, from the structured form.
 
@@ -286,9 +320,15 @@ class Model:
                     f"unknown reference point {key!r}: expected G, O, B, an appendage name"
                     + (f" ({names})" if names else "") + " or coordinates x,y,z")
                 raise ModelError(detail) from None
-        p = np.asarray(at, dtype=float)
+        try:
+            p = np.asarray(at, dtype=float)
+        except (TypeError, ValueError):
+            raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}") from None
         if p.shape not in ((3,), (3, 1)) or not np.all(np.isfinite(p)):
             raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}")
+        if np.abs(p).max() > MAX_MAGNITUDE:
+            raise ModelError(f"a reference point is outside the numeric domain (coordinates up to "
+                             f"{MAX_MAGNITUDE:g} m); got [{', '.join(f'{v:.6g}' for v in p.ravel())}]")
         return p.reshape(3)
 
     def at(self, at: Point) -> Model:

@@ -62,6 +62,12 @@ class _Uncertain:
             d = [p.normalise(x) for p, x in zip(self.parameters, v)]
         if np.ndim(d) != 1:
             raise ModelError(f"give one set of parameter values; got shape {np.shape(d)}")
+        outside = [(p, x) for p, x in zip(self.parameters, np.reshape(d, -1)) if not abs(x) <= 1 + 1e-9]
+        if outside:  # NaN included
+            p, x = outside[0]
+            value = p.low + (p.high - p.low) * (x + 1) / 2
+            raise ModelError(f"{p.name} = {value:.6g} is outside its range [{p.low:.6g}, {p.high:.6g}]: the "
+                             "description is checked physical inside the box only (widen the range there)")
         return {p.name: float(x) for p, x in zip(self.parameters, np.reshape(d, -1))}
 
 
@@ -189,6 +195,9 @@ def _point(umodel, topology, data, placed, mass_props) -> Lft:
 def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
     """The direct model's LFT at the model's reference point, and the mass properties' LFTs."""
     topology, data = symbolic_data(umodel)
+    if topology.n_ports:
+        raise ModelError("LFT models of flexible bodies with ports are not available; the sampled analyses "
+                         "(batch, sigma envelope, mode ranges, Monte Carlo) handle them")
     placed = lft_tree(topology, data)
     props = mass_properties_lft(topology, data, placed)
     return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed), props
