@@ -19,6 +19,7 @@ __all__ = [
     "MFileError",
     "ModelError",
     "SubfileError",
+    "FEError",
 ]
 
 
@@ -153,3 +154,36 @@ class SubfileError(SatdynError, ValueError):
     The readers report it as a problem of the field that names the file
     (:func:`satdyn.description.files.resolve_subfile`).
     """
+class FEError(SatdynError, ValueError):
+    """Finite-element results cannot give modal data: a file that is not a SOL 103
+    result, a missing table, a model not clamped at its interface, modal data whose
+    residual mass is not positive definite.
+
+    The message reads ``<file>: <table>: <what is wrong>``.
+
+    Attributes
+    ----------
+    message:
+        What is wrong (and, for a missing table, the case-control line that writes it).
+    source:
+        The file, or ``None`` for a built-in model.
+    table:
+        The table of the results concerned (e.g. ``REAL EIGENVALUES``), or ``None``.
+    line:
+        1-based line of the file, when known.
+    """
+
+    def __init__(self, message: str, source: str | Path | None = None, table: str | None = None,
+                 line: int | None = None):
+        self.message = message
+        self.source = None if source is None else str(source)
+        self.table = table
+        self.line = line
+        where = self.source or ""
+        if where and line is not None:
+            where += f":{line}"
+        parts = [p for p in (where, table) if p]
+        super().__init__(": ".join([*parts, message]))
+
+    def __reduce__(self):
+        return type(self), (self.message, self.source, self.table, self.line)

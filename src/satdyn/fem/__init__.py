@@ -1,0 +1,16 @@
+"""Modal data of appendages from finite-element results and built-in models.
+
+* :class:`ModalData`: frequencies, participation factors L_P, rigid mass D_P at
+  the interface P, mode shapes at grid points; mode selection and effective
+  masses;
+* :func:`read_f06`: SOL 103 results of NASTRAN (MSC, NX/Simcenter) and MYSTRAN;
+* :func:`beam_modal_data`, :func:`plate_modal_data`: built-in models clamped at P.
+
+Numerics on numpy arrays only; :func:`satdyn.description.flexible_body` turns
+modal data into a description's flexible body.
+"""
+
+from .beam import beam_modal_data
+from .modal import DIRECTIONS, ModalData, rigid_mass_properties
+
+__all__ = ["ModalData", "DIRECTIONS", "rigid_mass_properties", "beam_modal_data"]
