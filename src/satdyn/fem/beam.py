@@ -56,6 +56,8 @@ def _element(length, ea, eiy, eiz, gj, mu, mu_polar, lumped):
         half = mu * length / 2.0
         for d in (0, 1, 2, 6, 7, 8):
             m[d, d] += half
+        m[3, 3] += mu_polar * length / 2.0
+        m[9, 9] += mu_polar * length / 2.0
     return k, m
 
 
@@ -112,14 +114,16 @@ def beam_modal_data(length: float, *, n_elements: int = 20,
         stiffnesses.
     polar_inertia_per_length : float
         Rotary inertia about the axis per length (kg m); ``rho (Iy + Iz)`` by
-        default. Not used with ``mass="lumped"``.
+        default. With ``mass="lumped"`` it is lumped on the rotations about the
+        axis at the nodes (as CONM2 cards would carry it).
     tip_mass : float
         A point mass at the tip (kg).
     tip_inertia : 3x3 array_like, optional
         The tip mass's inertia about the tip, in the appendage frame (kg m^2).
     mass : {"consistent", "lumped"}
         Consistent element mass, or half of each element's mass on the
-        translations of its two nodes (NASTRAN's and MYSTRAN's default for CBAR).
+        translations of its two nodes (NASTRAN's and MYSTRAN's default for CBAR)
+        and half of its torsional inertia on their rotations about the axis.
     count : int, optional
         Number of modes kept; all the modes of finite frequency by default.
     points : sequence of float

@@ -26,7 +26,7 @@ import numpy as np
 
 from ..errors import FEError
 
-__all__ = ["ModalData", "DIRECTIONS", "rigid_mass_properties", "CLAMPED_TOLERANCE_HZ"]
+__all__ = ["ModalData", "DIRECTIONS", "rigid_mass_properties", "check_clamped", "CLAMPED_TOLERANCE_HZ"]
 
 #: Labels of the six directions of L_P and D_P, translations then rotations.
 DIRECTIONS = ("T1", "T2", "T3", "R1", "R2", "R3")
@@ -205,13 +205,7 @@ class ModalData:
     # ----------------------------------------------------------------- checks
     def check(self, *, tolerance: float = 1e-9) -> None:
         """Raise :class:`FEError` unless the model is clamped at P and its residual mass is positive definite."""
-        rigid = np.flatnonzero(self.frequencies_hz < CLAMPED_TOLERANCE_HZ)
-        if rigid.size:
-            raise FEError(
-                f"the model is not clamped at P: {rigid.size} rigid-body mode(s) at "
-                f"{', '.join(f'{f:.3g}' for f in self.frequencies_hz[rigid])} Hz (modes "
-                f"{', '.join(str(i + 1) for i in rigid)}); constrain the interface grid with SPC1 123456 "
-                "and give the modes of the clamped appendage", source=self.source, table="REAL EIGENVALUES")
+        check_clamped(self.frequencies_hz, self.source)
         d = self.rigid_mass
         eig_d = np.linalg.eigvalsh(d)
         scale = max(abs(eig_d).max(), 1e-300)
@@ -234,6 +228,17 @@ class ModalData:
     def mass_properties(self) -> tuple[float, np.ndarray, np.ndarray]:
         """Mass (kg), centre of mass from P (m) and inertia at the centre of mass (kg m^2), from D_P."""
         return rigid_mass_properties(self.rigid_mass)
+
+
+def check_clamped(frequencies_hz: np.ndarray, source: str | None = None) -> None:
+    """Raise :class:`FEError` if some modes are rigid-body modes (below :data:`CLAMPED_TOLERANCE_HZ`)."""
+    rigid = np.flatnonzero(np.asarray(frequencies_hz) < CLAMPED_TOLERANCE_HZ)
+    if rigid.size:
+        raise FEError(
+            f"the model is not clamped at P: {rigid.size} rigid-body mode(s) at "
+            f"{', '.join(f'{f:.3g}' for f in frequencies_hz[rigid])} Hz (modes "
+            f"{', '.join(str(i + 1) for i in rigid)}); constrain the interface grid with SPC1 123456 "
+            "and give the modes of the clamped appendage", source=source, table="REAL EIGENVALUES")
 
 
 def rigid_mass_properties(d: np.ndarray) -> tuple[float, np.ndarray, np.ndarray]:
