@@ -637,6 +637,41 @@ def _uncertain_lines(spacecraft) -> list[str]:
     return out
 
 
+#: ``satdyn model`` lists at most this many cantilevered modes of each flexible appendage.
+SUMMARY_MAX_BODY_MODES = 30
+
+
+def _flexible_bodies(appendages, prefix=""):
+    for i, a in enumerate(appendages):
+        path = f"{prefix}appendages[{i}]"
+        if a.body.type == "flexible":
+            yield a.name, path, a.body
+        if getattr(a.body, "appendages", None):  # assemblies, and flexible bodies carrying bodies at ports
+            yield from _flexible_bodies(a.body.appendages, f"{path}.body.")
+
+
+def _flexible_lines(spacecraft) -> list[str]:
+    """The cantilevered modes of each flexible appendage with their effective masses (% of D_P)."""
+    out = []
+    for name, path, body in _flexible_bodies(spacecraft.appendages):
+        lp = body.participation_at_anchor()
+        diag = np.diag(body.rigid_mass_at_anchor())
+        frac = 100 * lp**2 / np.where(diag > 0, diag, np.inf)
+        hz = np.asarray(body.modes.frequencies) / (2 * np.pi)
+        out.append(f"{name} ({path}): {len(hz)} cantilevered modes at P; effective masses in % of the rigid "
+                   "mass at P (appendage frame)")
+        out.append("  mode   freq (Hz)   damping      T1      T2      T3      R1      R2      R3")
+        shown = min(len(hz), SUMMARY_MAX_BODY_MODES)
+        for k in range(shown):
+            out.append(f"  {k + 1:4d}  {hz[k]:10.4g}  {body.modes.damping[k]:8.3g}  "
+                       + "  ".join(f"{v:6.2f}" for v in frac[k]))
+        if shown < len(hz):
+            out.append(f"  ... {len(hz) - shown} more modes")
+        out.append(f"  {'sum':>4}" + " " * 24 + "  ".join(f"{v:6.2f}" for v in frac.sum(axis=0)))
+        out.append("")
+    return out
+
+
 def render_summary(model, source: str, minimal: bool = False) -> str:
     """The text of ``satdyn model``."""
     from .analysis.modes import ModesTable, modes_table
@@ -663,6 +698,7 @@ def render_summary(model, source: str, minimal: bool = False) -> str:
         out.append(f"  {s.n_internal} internal channels (modes of the bodies with ports, residual flexibility) "
                    "are states, condensed exactly (docs/flexible-trees.md)")
         out.append("")
+    out += _flexible_lines(model.spacecraft)
     kind = "minimal realisation" if minimal else "realisation"
     composition = (f"{len(s.omega)} cantilevered modes, {len(s.gyro_momentum)} spinning tops")
     if not dense:

@@ -23,6 +23,7 @@ from ..errors import DescriptionError, Problem, SubfileError
 from . import schema
 from .files import resolve_subfile, subfile_root as _subfile_root
 from .safe_yaml import parse_yaml
+from .fe import expand_fe_body, is_fe_body
 from .schema import Spacecraft
 from .uncertain import UncertainReal, extract_uncertain, format_path, inline_uncertain, parse_path, path_problems
 
@@ -276,6 +277,8 @@ def _from_yaml_data(
 def _resolve_files(value, loc, base, source, node, stack, cache, options, problems):
     """Replace every ``{type: assembly, file: ...}`` by the sub-file's content."""
     if isinstance(value, dict):
+        if is_fe_body(value):
+            return _fe_body(value, loc, base, source, node, options, problems)
         if "file" in value and value.get("type") == "assembly":
             extra = set(value) - {"type", "file"}
             if extra:
@@ -335,6 +338,22 @@ def _count_bodies(spacecraft) -> int:
         count += len(appendages)
         stack.extend(a.body.appendages for a in appendages if a.body.type == "assembly")
     return count
+
+
+def _fe_body(value, loc, base, source, node, options, problems):
+    """A beam or a flexible body read from FE results, expanded into a flexible body (description/fe.py)."""
+    from ..errors import FEError
+
+    def open_file(name: str, field: tuple) -> Path:
+        try:  # the sub-file rule of every description file (description/files.py)
+            return resolve_subfile(name, base, options[_ROOT])
+        except SubfileError as err:
+            raise FEError(str(err)) from err
+
+    body, found = expand_fe_body(value, open_file)
+    for path, message, got in found:
+        problems.append(_problem((*loc, *path), message, got, source, node))
+    return value if body is None else body
 
 
 def _validate(data, *, source=None, node=None, locations=None) -> Spacecraft:

@@ -182,18 +182,19 @@ class ModalData:
         keep = np.ones(self.count, dtype=bool)
         if count is not None:
             if int(count) < 1:
-                raise FEError(f"modes.count: must be >= 1; got {count}", source=self.source)
+                raise SelectionError("count", f"must be >= 1; got {count}")
             if int(count) > self.count:
-                raise FEError(f"modes.count: {count} modes asked, the data have {self.count}",
-                              source=self.source, table="REAL EIGENVALUES")
+                raise SelectionError("count", f"{count} modes asked; {self.source or 'the model'} has "
+                                              f"{self.count}")
             keep[int(count):] = False
         if max_frequency_hz is not None:
             keep &= self.frequencies_hz <= max_frequency_hz
         if min_fraction is not None:
             keep &= np.nanmax(np.nan_to_num(self.effective_mass_fraction(), nan=0.0), axis=1) > min_fraction
         if not keep.any():
-            raise FEError("no mode meets the selection (count, max_frequency_hz, min_fraction)",
-                          source=self.source)
+            raise SelectionError("", "no mode meets the selection (count, max_frequency_hz, min_fraction); "
+                                     f"the modes of {self.source or 'the model'} are at "
+                                     f"{self.frequencies_hz.min():.4g} to {self.frequencies_hz.max():.4g} Hz")
         return self.subset(np.flatnonzero(keep))
 
     def subset(self, indices: Sequence[int]) -> ModalData:
@@ -228,6 +229,18 @@ class ModalData:
     def mass_properties(self) -> tuple[float, np.ndarray, np.ndarray]:
         """Mass (kg), centre of mass from P (m) and inertia at the centre of mass (kg m^2), from D_P."""
         return rigid_mass_properties(self.rigid_mass)
+
+
+class SelectionError(FEError):
+    """A selection of modes or damping ratios that the modal data cannot meet; ``field`` names the option."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(f"{field}: {message}" if field else message)
+        self.message = message
+
+    def __reduce__(self):
+        return type(self), (self.field, self.message)
 
 
 def check_clamped(frequencies_hz: np.ndarray, source: str | None = None) -> None:
