@@ -22,6 +22,7 @@ matrix of the fixture).
 from __future__ import annotations
 
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -61,7 +62,7 @@ class F06Tables:
         self.gpwg: list[np.ndarray] = []               # rows of 6 numbers of the first generator output
         self.gpwg_reference: int | None = None
         self.mpf_reference: str | None = None
-        self.vectors: dict[int, dict[int, np.ndarray]] = {}  # mode -> grid -> 6 values
+        self.vectors: dict[int, tuple] = {}  # mode -> (grid ids, (n, 6) values)
         self.vector_systems: set[int] = set()
         self.program: str = "NASTRAN"
         self.ended = False
@@ -72,6 +73,87 @@ def _compact(line: str) -> str:
     return line.replace(" ", "").upper()
 
 
+#: A run of table rows: consecutive lines that start with blanks then a digit (column 1 of NASTRAN's
+#: pages holds the carriage control, '1' for a new page, so a page heading is never a row).
+_ROWS = re.compile(r"(?:^ +\d[^\n]*\n?)+", re.MULTILINE)
+
+
+class _Parser:
+    """The state of the reading: which table the rows that come belong to."""
+
+    def __init__(self, tables: F06Tables):
+        self.t = tables
+        self.state = None
+        self.mode = None
+        self.gpwg_done = False
+        self.blocks: dict[int, list[str]] = {}
+
+    def rows(self, run: str) -> None:
+        t, state = self.t, self.state
+        if state == "vector":
+            self.blocks[self.mode].append(run)  # parsed in bulk at the end: the bulk of a large file
+        elif state == "eigenvalues":
+            for line in run.splitlines():
+                parts = line.split()
+                if len(parts) == 7 and parts[0].isdigit() and parts[1].isdigit():
+                    # MYSTRAN flags a negative eigenvalue with a trailing '*'
+                    vals = np.array([p.rstrip("*") for p in parts[2:6]], dtype=float)
+                    t.eigenvalues.setdefault(int(parts[0]), vals)
+        elif state in ("mpf", "effective"):
+            target = t.mpf if state == "mpf" else t.effective
+            for line in run.splitlines():
+                parts = line.split()
+                if len(parts) == 8 and parts[0].isdigit():
+                    target.setdefault(int(parts[0]), np.array(parts[2:], dtype=float))
+
+    def lines(self, text: str) -> None:
+        t = self.t
+        for line in text.splitlines():
+            if line[:1] in ("0", "1") and line[1:2] == " ":
+                line = line[1:]  # Fortran carriage control in column 1 (MSC: '1' new page, '0' skip a line)
+            head = line.lstrip()
+            if not head:
+                continue
+            if head[0] == "*" and self.state == "gpwg" and not self.gpwg_done:
+                numbers = [p for p in head.replace("*", " ").split() if _NUMBER.match(p)]
+                if len(numbers) == 6:
+                    t.gpwg.append(np.array(numbers, dtype=float))
+                    self.gpwg_done = len(t.gpwg) == 6
+                continue
+            if head[0].isdigit():  # a row in column 1, after a carriage control
+                self.rows(head + "\n")
+                continue
+            compact = _compact(head)
+            state = self.state
+            if _EIGENVALUES in compact and "SUMMARY" not in compact:
+                self.state = "eigenvalues"
+            elif _MPF in compact:
+                self.state = "mpf"
+            elif any(k in compact for k in _EFFECTIVE) and "FRACTION" not in compact:
+                self.state = "effective"
+            elif any(k in compact for k in _GPWG):
+                self.state = "gpwg" if not self.gpwg_done else None
+            elif _VECTOR_MSC in compact or compact.startswith(_VECTOR_MYSTRAN):
+                number = compact.rsplit(".", 1)[1] if _VECTOR_MSC in compact else compact[len(_VECTOR_MYSTRAN):]
+                self.state, self.mode = "vector", int(number)
+                self.blocks.setdefault(self.mode, [])
+            elif state == "gpwg":
+                ref = re.search(r"REFERENCE POINT\s*=\s*(\d+)|REFERENCE POINT IS GRID POINT\s+(\d+)",
+                                head.upper())
+                if ref and t.gpwg_reference is None:
+                    t.gpwg_reference = int(ref.group(1) or ref.group(2))
+                if self.gpwg_done:
+                    self.state = None
+            elif state in ("mpf", "effective") and head.upper().startswith("REFERENCE POINT"):
+                if state == "mpf":
+                    t.mpf_reference = head.strip()
+            elif state in ("mpf", "effective", "eigenvalues") and (head.startswith("---") or
+                                                                   head.upper().startswith("SUM")):
+                self.state = None
+            elif state == "vector" and (head.startswith("MAX*") or head.startswith("---")):
+                self.state = None
+
+
 def parse_f06(text: str) -> F06Tables:
     """Collect the tables of an f06 text (no checks; see :func:`read_f06`)."""
     t = F06Tables()
@@ -79,80 +161,44 @@ def parse_f06(text: str) -> F06Tables:
         t.program = "MYSTRAN"
     t.ended = ("END OF JOB" in text[-3000:]) or ("MYSTRAN END" in text[-3000:]) or \
               ("MYSTRAN terminated normally" in text[-3000:])
-    fatal = re.search(r"^.*(\*\*\* USER FATAL MESSAGE|\*ERROR\s*:|FATAL ERROR).*$", text, re.MULTILINE)
-    if fatal:
-        t.fatal = fatal.group(0).strip()
-    state = None
-    mode = None
-    gpwg_done = False
-    for line in text.splitlines():
-        if line[:1] in ("0", "1") and line[1:2] == " ":
-            line = line[1:]  # Fortran carriage control in column 1 (MSC: '1' new page, '0' skip a line)
-        head = line.lstrip()
-        first = head[:1]
-        if first.isdigit() or first in "-+.":
-            if state is None:
-                continue
-            parts = head.split()
-            if state == "vector":
-                # MSC: id, 'G', 6 values; MYSTRAN: id, coordinate system, 6 values
-                if len(parts) == 8 and parts[0].isdigit():
-                    if parts[1] == "G" or parts[1].isdigit():
-                        if parts[1].isdigit():
-                            t.vector_systems.add(int(parts[1]))
-                        t.vectors[mode][int(parts[0])] = np.array(parts[2:], dtype=float)
-                continue
-            if state == "eigenvalues":
-                if len(parts) == 7 and parts[0].isdigit() and parts[1].isdigit():
-                    # MYSTRAN flags a negative eigenvalue with a trailing '*'
-                    vals = np.array([p.rstrip("*") for p in parts[2:6]], dtype=float)
-                    t.eigenvalues.setdefault(int(parts[0]), vals)
-                continue
-            if state in ("mpf", "effective"):
-                if len(parts) == 8 and parts[0].isdigit():
-                    target = t.mpf if state == "mpf" else t.effective
-                    target.setdefault(int(parts[0]), np.array(parts[2:], dtype=float))
-                continue
-            continue
-        if first == "*" and state == "gpwg" and not gpwg_done:
-            numbers = [p for p in head.replace("*", " ").split() if _NUMBER.match(p)]
-            if len(numbers) == 6:
-                t.gpwg.append(np.array(numbers, dtype=float))
-                if len(t.gpwg) == 6:
-                    gpwg_done = True
-            continue
-        if not head:
-            continue
-        compact = _compact(head)
-        if _EIGENVALUES in compact and "SUMMARY" not in compact:
-            state = "eigenvalues"
-        elif _MPF in compact:
-            state = "mpf"
-        elif any(k in compact for k in _EFFECTIVE) and "FRACTION" not in compact:
-            state = "effective"
-        elif any(k in compact for k in _GPWG):
-            state = "gpwg" if not gpwg_done else None
-        elif _VECTOR_MSC in compact:
-            state, mode = "vector", int(compact.rsplit(".", 1)[1])
-            t.vectors.setdefault(mode, {})
-        elif compact.startswith(_VECTOR_MYSTRAN):
-            state, mode = "vector", int(compact[len(_VECTOR_MYSTRAN):])
-            t.vectors.setdefault(mode, {})
-        elif state == "gpwg":
-            ref = re.search(r"REFERENCE POINT\s*=\s*(\d+)|REFERENCE POINT IS GRID POINT\s+(\d+)", head.upper())
-            if ref and t.gpwg_reference is None:
-                t.gpwg_reference = int(ref.group(1) or ref.group(2))
-            if gpwg_done:
-                state = None
-        elif state in ("mpf", "effective") and head.upper().startswith("REFERENCE POINT"):
-            if state == "mpf":
-                t.mpf_reference = head.strip()
-        elif state in ("mpf", "effective", "eigenvalues") and (head.startswith("---") or
-                                                               head.upper().startswith("SUM")):
-            state = None
-        elif state == "vector" and (head.startswith("MAX*") or head.startswith("---")):
-            state = None
+    at = text.find("FATAL")  # NASTRAN's '*** USER FATAL MESSAGE', MYSTRAN's '*FATAL'
+    if at >= 0:
+        t.fatal = text[text.rfind("\n", 0, at) + 1:text.find("\n", at)].strip()
+    parser = _Parser(t)
+    pos = 0
+    for run in _ROWS.finditer(text):
+        parser.lines(text[pos:run.start()])
+        if parser.state is not None:
+            parser.rows(run.group(0))
+        pos = run.end()
+    parser.lines(text[pos:])
+    for number, runs in parser.blocks.items():
+        t.vectors[number] = _vector_rows(runs, t.vector_systems)
     return t
+
+
+def _vector_rows(runs: list[str], systems: set) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvector rows -> (grid ids, (n, 6) values). MSC: ``id G T1..R3``; MYSTRAN: ``id CD T1..R3``."""
+    text = " ".join(runs)
+    if " G " in text:
+        text = text.replace(" G ", " 0 ")  # MSC's point type; its displacements are in the grid's CD
+    rows = None
+    if " S " not in text:  # no scalar point: one C-speed pass over the numbers
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                flat = np.fromstring(text, sep=" ")  # noqa: NPY201 - the text mode is not deprecated
+            except (ValueError, DeprecationWarning):
+                flat = None
+        if flat is not None and flat.size % 8 == 0:
+            rows = flat.reshape(-1, 8)
+    if rows is None:  # other rows among them (scalar points): keep the rows of 8 fields of grids
+        kept = [line.split() for line in text.splitlines()]
+        kept = [p for p in kept if len(p) == 8 and p[1] in ("G", "0") or (len(p) == 8 and p[1].isdigit())]
+        rows = np.array([[p[0], "0" if p[1] == "G" else p[1], *p[2:]] for p in kept], dtype=float).reshape(-1, 8)
+    cd = rows[:, 1].astype(int)
+    systems.update(np.unique(cd).tolist())
+    return rows[:, 0].astype(int), rows[:, 2:]
 
 
 def read_f06(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
@@ -243,7 +289,7 @@ def read_f06(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
     grids: tuple = ()
     shapes = None
     positions = np.zeros((0, 3))
-    if t.vectors and any(t.vectors.values()):
+    if t.vectors and any(len(v[0]) for v in t.vectors.values()):
         if sorted(t.vectors) != modes:
             raise FEError(f"eigenvectors of {len(t.vectors)} modes for {len(modes)} eigenvalues",
                           source=source, table="EIGENVECTOR")
@@ -251,15 +297,18 @@ def read_f06(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
             raise FEError(f"eigenvectors in local coordinate systems {sorted(t.vector_systems - {0})}; "
                           "use the basic system for the grids' displacements (CD = 0)", source=source,
                           table="EIGENVECTOR")
-        grids = tuple(sorted(t.vectors[1]))
+        ids0 = t.vectors[1][0]
+        order = np.argsort(ids0, kind="stable")
+        grids = tuple(ids0[order].tolist())
         shapes = np.empty((len(grids), 6, len(modes)))
         for k, m in enumerate(modes):
-            vec = t.vectors[m]
-            try:
-                shapes[:, :, k] = [vec[g] for g in grids]
-            except KeyError as err:
-                raise FEError(f"mode {m} has no eigenvector at grid {err.args[0]}", source=source,
-                              table="EIGENVECTOR") from None
+            ids, values = t.vectors[m]
+            if not np.array_equal(ids, ids0):
+                absent = sorted(set(grids) - set(ids.tolist()))
+                raise FEError(f"mode {m} has eigenvectors at other grids than mode 1"
+                              + (f" (none at grid {absent[0]})" if absent else ""),
+                              source=source, table="EIGENVECTOR")
+            shapes[:, :, k] = values[order]
         if t.gpwg_reference in grids:
             at_p = np.abs(shapes[grids.index(t.gpwg_reference)]).max()
             if at_p > 1e-6 * np.abs(shapes).max():
