@@ -17,7 +17,7 @@ from .description import (
     SpinningTop,
 )
 from .description.loading import load, loads, validate
-from .errors import DescriptionError, MFileError, ModelError, SatdynError, SatdynWarning
+from .errors import DescriptionError, FEError, MFileError, ModelError, SatdynError, SatdynWarning
 from .kinematics import kinematic_model, rotation_matrix, skew
 from .model import Model, build_model
 from .batch import ModelBatch, build_batch
@@ -52,6 +52,7 @@ __all__ = [
     "Spacecraft",
     "SpinningTop",
     "DescriptionError",
+    "FEError",
     "MFileError",
     "ModelError",
     "SatdynError",

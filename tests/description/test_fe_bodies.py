@@ -97,7 +97,7 @@ def test_a_beam_in_yaml_is_the_python_beam(folder):
     ("{type: beam, length: 2, mass_per_length: 1, EA: 1e7, EIy: 100, GJ: 50}",
      r"appendages\[0\]\.body: beam: EIz: is required"),
     ("{type: beam, length: -2, EIz: 1}", r"appendages\[0\]\.body\.length: Input should be greater than 0; got -2"),
-    ("{type: beam, length: 2, lenght: 3}", r"appendages\[0\]\.body\.lenght: unknown key 'lenght'"),
+    ("{type: beam, length: 2, lenght: 3}", r"appendages\[0\]\.body\.lenght: unknown key 'lenght' \(did you mean 'length'\?\)"),
     ("{type: flexible, modes: {file: solar_array.f06, damping: [0.1, 0.2]}}",
      r"appendages\[0\]\.body\.modes\.damping: 2 ratios given for 12 modes kept"),
 ])

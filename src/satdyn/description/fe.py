@@ -14,6 +14,7 @@ validation (:func:`expand_fe_body`)::
 
 from __future__ import annotations
 
+import difflib
 from pathlib import Path
 from typing import Annotated, Any, Callable, Literal, Sequence, Union
 
@@ -219,9 +220,14 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
         return None, [(where, str(err), None)]
 
 
+_SPEC_KEYS = sorted(set(BeamSpec.model_fields) | set(FileModes.model_fields))
+
+
 def _message(error: dict) -> str:
     if error["type"] == "extra_forbidden":
-        return f"unknown key {error['loc'][-1]!r}"
+        key = str(error["loc"][-1])
+        guess = difflib.get_close_matches(key, _SPEC_KEYS, n=1, cutoff=0.6)
+        return f"unknown key {key!r}" + (f" (did you mean {guess[0]!r}?)" if guess else "")
     if error["type"] == "missing":
         return "is required"
     return error["msg"].removeprefix("Value error, ")
