@@ -120,3 +120,16 @@ def test_satdyn_model_shows_the_effective_mass_table(folder):
     fraction = read_f06(DATA / "solar_array.f06").effective_mass_fraction()[0, 1]
     assert first[:3] == ["1", "1.645", "0.005"] and float(first[4]) == pytest.approx(100 * fraction, abs=0.006)
     assert lines[head + 6].split()[0] == "sum"
+
+
+def test_a_plate_in_yaml(folder):
+    from satdyn.fem import plate_modal_data
+
+    body = spacecraft(folder, "{type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, "
+                              "rho: 2700, elements: [8, 4], modes: {count: 4, damping: 0.01}}").appendages[0].body
+    data = plate_modal_data(1.0, 0.5, 0.002, E=70e9, nu=0.3, rho=2700, elements=(8, 4), count=4)
+    expected = flexible_body(data, 0.01)
+    assert_allclose(body.modes.participation, expected.modes.participation, atol=1e-15)
+    assert_allclose(body.modes.frequencies, expected.modes.frequencies, rtol=1e-13)
+    assert body.modes.damping == [0.01] * 4
+    assert_allclose(body.mass, 2.7)

@@ -10,6 +10,7 @@ validation (:func:`expand_fe_body`)::
 
     body: {type: flexible, modes: {file: wing.f06, count: 10, damping: 0.005}}
     body: {type: beam, length: 5, mass_per_length: 2, EIy: 800, ..., modes: 6}
+    body: {type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, rho: 2700, modes: 4}
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from ..fem.modal import ModalData, SelectionError
 from .schema import FlexibleBody, Inertia, Modes
 
 __all__ = ["flexible_body", "damping_ratios", "expand_fe_body", "is_fe_body", "ModeSelection", "BeamSpec",
-           "FlexibleFromFile"]
+           "PlateSpec", "FlexibleFromFile"]
 
 
 def damping_ratios(damping: float | Sequence[float], count: int, source: str | None = None) -> list[float]:
@@ -163,11 +164,34 @@ class BeamSpec(_Spec):
         return selection.apply(modal), selection
 
 
+class PlateSpec(_Spec):
+    """A built-in rectangular plate clamped along its edge x_a = 0 (see :func:`satdyn.fem.plate_modal_data`)."""
+
+    type: Literal["plate"]
+    length: _Positive
+    width: _Positive
+    thickness: _Positive
+    E: _Positive
+    nu: Annotated[float, Field(gt=-1, lt=0.5)]
+    rho: _Positive
+    elements: Annotated[list[Annotated[int, Field(ge=1, le=200)]], Field(min_length=2, max_length=2)] = [12, 6]
+    modes: Union[Annotated[int, Field(ge=1)], ModeSelection] = Field(
+        default_factory=ModeSelection, description="The number of modes kept, or a selection with damping.")
+
+    def modal_data(self) -> tuple[ModalData, ModeSelection]:
+        from ..fem.plate import plate_modal_data
+
+        selection = self.modes if isinstance(self.modes, ModeSelection) else ModeSelection(count=self.modes)
+        modal = plate_modal_data(self.length, self.width, self.thickness, E=self.E, nu=self.nu, rho=self.rho,
+                                 elements=tuple(self.elements))
+        return selection.apply(modal), selection
+
+
 def is_fe_body(value: Any) -> bool:
     """Whether a body mapping of a description is expanded by :func:`expand_fe_body`."""
     if not isinstance(value, dict):
         return False
-    if value.get("type") == "beam":
+    if value.get("type") in ("beam", "plate"):
         return True
     return value.get("type") == "flexible" and isinstance(value.get("modes"), dict) and "file" in value["modes"]
 
@@ -188,7 +212,7 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
     (dict or None, list of (field path tuple, message, value))
         The expanded body, or None with the problems.
     """
-    spec_type = BeamSpec if value.get("type") == "beam" else FlexibleFromFile
+    spec_type = {"beam": BeamSpec, "plate": PlateSpec}.get(value.get("type"), FlexibleFromFile)
     if spec_type is FlexibleFromFile:
         extra = sorted(set(value) - {"type", "modes"})
         if extra:
@@ -203,7 +227,7 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
                        _message(e), None if e["type"] in ("extra_forbidden", "missing") else e.get("input"))
                       for e in err.errors()]
     try:
-        if isinstance(spec, BeamSpec):
+        if isinstance(spec, (BeamSpec, PlateSpec)):
             modal, selection = spec.modal_data()
         else:
             path = open_file(spec.modes.file, ("modes", "file"))
@@ -220,7 +244,7 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
         return None, [(where, str(err), None)]
 
 
-_SPEC_KEYS = sorted(set(BeamSpec.model_fields) | set(FileModes.model_fields))
+_SPEC_KEYS = sorted(set(BeamSpec.model_fields) | set(PlateSpec.model_fields) | set(FileModes.model_fields))
 
 
 def _message(error: dict) -> str:

@@ -4,7 +4,7 @@
   the interface P, mode shapes at grid points; mode selection and effective
   masses;
 * :func:`read_f06`: SOL 103 results of NASTRAN (MSC, NX/Simcenter) and MYSTRAN;
-* :func:`beam_modal_data`: a built-in beam clamped at P.
+* :func:`beam_modal_data`, :func:`plate_modal_data`: a built-in beam and plate clamped at P.
 
 Numerics on numpy arrays only; :func:`satdyn.description.fe.flexible_body`
 turns modal data into a description's flexible body (docs/fe-import.md).
@@ -13,6 +13,7 @@ turns modal data into a description's flexible body (docs/fe-import.md).
 from .beam import beam_modal_data
 from .f06 import read_f06, read_grid_positions
 from .modal import DIRECTIONS, ModalData, rigid_mass_properties
+from .plate import plate_modal_data
 
-__all__ = ["ModalData", "DIRECTIONS", "rigid_mass_properties", "beam_modal_data", "read_f06",
+__all__ = ["ModalData", "DIRECTIONS", "rigid_mass_properties", "beam_modal_data", "plate_modal_data", "read_f06",
            "read_grid_positions"]

@@ -35,6 +35,9 @@ SOLAR_ARRAY = dict(length=4.0, elements=20, mu=6.0, EA=1e8, EIy=1e5, EIz=2e4, GJ
 #: mass matrix), with all its 24 modes (Givens).
 SMALL = dict(CANTILEVER, elements=4, tip_mass=0.0, modes=24, rotary=True)
 
+#: A solar panel: 1 m x 0.5 m x 2 mm aluminium, 24 x 12 CQUAD4, clamped along its edge x = 0.
+PLATE = dict(length=1.0, width=0.5, thickness=0.002, E=70e9, nu=0.3, rho=2700.0, nx=24, ny=12, modes=10)
+
 CASE = """\
 ID {name}
 SOL 103
@@ -106,6 +109,30 @@ def cantilever_deck(c=CANTILEVER, name="CANTILEVER", clamped=True):
                      all_modes=rotary)
 
 
+def plate_deck(p=PLATE, shapes=True):
+    """CQUAD4 (MYSTRAN's default, lumped mass) with grid P in the middle of the clamped edge, as GRDPNT."""
+    nx, ny = p["nx"], p["ny"]
+    gid = lambda i, j: 1 + i + j * (nx + 1)  # noqa: E731
+    ref = gid(0, ny // 2)
+    case = CASE.replace("PARAM,GRDPNT,1", f"PARAM,GRDPNT,{ref}")
+    if not shapes:
+        case = case.replace("DISPLACEMENT = ALL\n", "")
+    lines = [case.format(name="PANEL", title="SOLAR PANEL 1 M X 0.5 M X 2 MM ALUMINIUM", modes=p["modes"],
+                         spc="$ the clamped edge: the SPC1 cards below",
+                         method=f"EIGRL,1,,,{p['modes']}").rstrip()]
+    for j in range(ny + 1):
+        for i in range(nx + 1):
+            lines.append(f"GRID,{gid(i, j)},,{real(i * p['length'] / nx)},{real(-p['width'] / 2 + j * p['width'] / ny)},0.")
+    for j in range(ny):
+        for i in range(nx):
+            lines.append(f"CQUAD4,{1 + i + j * nx},1,{gid(i, j)},{gid(i + 1, j)},{gid(i + 1, j + 1)},{gid(i, j + 1)}")
+    lines.append(f"PSHELL,1,1,{real(p['thickness'])},1,,1")
+    lines.append(f"MAT1,1,{p['E']:.6e},,{real(p['nu'])},{real(p['rho'])}")
+    lines += [f"SPC1,1,123456,{gid(0, j)}" for j in range(ny + 1)]
+    lines.append("ENDDATA")
+    return "\n".join(lines) + "\n"
+
+
 def solar_array_deck():
     s = SOLAR_ARRAY
     return beam_deck("WING", "SOLAR ARRAY WING", length=s["length"], elements=s["elements"], mu=s["mu"],
@@ -117,6 +144,9 @@ DECKS = {
     "cantilever": cantilever_deck,
     "solar_array": solar_array_deck,
     "cantilever_all_modes": lambda: cantilever_deck(SMALL, "ALLMODES"),
+    "plate": plate_deck,
+    # the same panel on a mesh twice as fine, without the eigenvectors: MYSTRAN's convergence
+    "plate_fine": lambda: plate_deck(dict(PLATE, nx=48, ny=24, modes=5), shapes=False),
     "free_free": lambda: cantilever_deck(dict(SMALL, modes=8, rotary=False), "FREEFREE", clamped=False),
 }
 
