@@ -87,7 +87,9 @@ def test_a_beam_in_yaml_is_the_python_beam(folder):
 
 @pytest.mark.parametrize("body, message", [
     ("{type: flexible, modes: {file: nowhere.f06}}",
-     r"sat\.yaml:\d+:\d+: appendages\[0\]\.body\.modes\.file: .*nowhere\.f06: file not found"),
+     r"sat\.yaml:\d+:\d+: appendages\[0\]\.body\.modes\.file: file not found: .*nowhere\.f06"),
+    ("{type: flexible, modes: {file: ../outside.f06}}",
+     r"appendages\[0\]\.body\.modes\.file: .*outside"),
     ("{type: flexible, mass: 3, modes: {file: solar_array.f06}}",
      r"appendages\[0\]\.body\.mass: a flexible body read from a file takes only 'type' and 'modes'"),
     ("{type: flexible, modes: {file: solar_array.f06, count: 40}}",
