@@ -27,7 +27,7 @@ _EXPORTS = {
     "skew": "kinematics", "kinematic_model": "kinematics", "rotation_matrix": "kinematics",
     **{name: "description" for name in ("Appendage", "Assembly", "Clamped", "FlexibleBody", "Hub", "Inertia",
                                         "Modes", "Revolute", "RigidBody", "Spacecraft", "SpinningTop")},
-    **{name: "errors" for name in ("DescriptionError", "MFileError", "ModelError", "SatdynError",
+    **{name: "errors" for name in ("DescriptionError", "FEError", "MFileError", "ModelError", "SatdynError",
                                    "SatdynWarning")},
 }
 
@@ -38,7 +38,7 @@ if TYPE_CHECKING:  # for type checkers and IDEs: the same names, imported eagerl
     from .description import (Appendage, Assembly, Clamped, FlexibleBody, Hub, Inertia, Modes, Revolute,
                               RigidBody, Spacecraft, SpinningTop)
     from .description.loading import load, load_with_messages, loads, validate
-    from .errors import DescriptionError, MFileError, ModelError, SatdynError, SatdynWarning
+    from .errors import DescriptionError, FEError, MFileError, ModelError, SatdynError, SatdynWarning
     from .kinematics import kinematic_model, rotation_matrix, skew
     from .model import Model, build_model
 
