@@ -22,8 +22,10 @@ inside an appendage's sub-assembly come before that appendage's own joint
 from __future__ import annotations
 
 import gc
+import math
 from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
+from itertools import chain
 
 import numpy as np
 
@@ -395,17 +397,16 @@ class _Builder:
             attach_port=np.array([r["port"] for r in rows], dtype=int),
         )
         local = LocalData(
-            anchor=np.array([r["anchor"] for r in rows], dtype=float).reshape(-1, 3),
-            orientation=np.array([r["orientation"] for r in rows], dtype=float).reshape(-1, 3, 3),
-            joint_axis=np.array([r["axis"] for r in rows], dtype=float).reshape(-1, 3),
+            anchor=nested_floats([r["anchor"] for r in rows], (3,)),
+            orientation=nested_floats([r["orientation"] for r in rows], (3, 3)),
+            joint_axis=nested_floats([r["axis"] for r in rows], (3,)),
             joint_angle=np.array([r["angle"] for r in rows]),
             mass=np.array([r["mass"] for r in rows]),
-            cg=np.array([r["cg"] for r in rows], dtype=float).reshape(-1, 3),
-            inertia=_tensors(np.array([r["inertia"] for r in rows], dtype=float).reshape(-1, 6)),
-            participation=np.array([row for _, b in self.modes for row in b.modes.participation],
-                                   dtype=float).reshape(nm, 6),
-            omega=np.array([w for _, b in self.modes for w in b.modes.frequencies], dtype=float),
-            zeta=np.array([z for _, b in self.modes for z in b.modes.damping], dtype=float),
+            cg=nested_floats([r["cg"] for r in rows], (3,)),
+            inertia=_tensors(nested_floats([r["inertia"] for r in rows], (6,))),
+            participation=nested_floats([row for _, b in self.modes for row in b.modes.participation], (6,)),
+            omega=np.fromiter(chain.from_iterable(b.modes.frequencies for _, b in self.modes), float, count=nm),
+            zeta=np.fromiter(chain.from_iterable(b.modes.damping for _, b in self.modes), float, count=nm),
             spin_rate=np.array([b.spin_rate for _, b in self.spinners], dtype=float),
             spin_inertia=np.array([b.spin_inertia for _, b in self.spinners], dtype=float),
             port_point=np.array([p.point for _, p, _ in self.ports], dtype=float).reshape(-1, 3),
@@ -420,6 +421,19 @@ def _port_rows(ports) -> np.ndarray:
     """(rows, 6): Psi_C^T of every port, stacked port by port."""
     blocks = [np.array(p.shapes, dtype=float).T for _, p, _ in ports]
     return np.concatenate(blocks, axis=0) if blocks else np.zeros((0, 6))
+
+
+def nested_floats(items, shape: tuple[int, ...]) -> np.ndarray:
+    """``np.array(items, dtype=float)`` for a sequence of equally shaped nested sequences of numbers.
+
+    Equal values; one C-level pass over the numbers instead of numpy's parsing of every nested list,
+    which dominates building a model of thousands of bodies.
+    """
+    flat = items
+    for _ in shape:
+        flat = chain.from_iterable(flat)
+    count = len(items) * math.prod(shape)
+    return np.fromiter(flat, float, count=count).reshape(len(items), *shape)
 
 
 def _tensors(entries: np.ndarray) -> np.ndarray:

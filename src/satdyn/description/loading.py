@@ -24,6 +24,7 @@ from . import schema
 from .files import resolve_subfile, subfile_root as _subfile_root
 from .safe_yaml import parse_yaml
 from .fe import expand_fe_body, is_fe_body
+from .physics import DEFER, physics_ok
 from .schema import Spacecraft
 from .uncertain import (UncertainReal, extract_uncertain, format_path, inline_uncertain, parse_path, path_problems,
                         spread_damping)
@@ -358,12 +359,16 @@ def _fe_body(value, loc, base, source, node, options, problems):
 
 
 def _validate(data, *, source=None, node=None, locations=None) -> Spacecraft:
+    with bulk_allocation():
+        return _validate_data(data, source, node, locations)
+
+
+def _validate_data(data, source, node, locations) -> Spacecraft:
     specs: dict = {}
     if isinstance(data, Mapping):
         data, specs = _uncertain_specs(data, source, node, locations)
     try:
-        with bulk_allocation():
-            spacecraft = Spacecraft.model_validate(data)
+        spacecraft = _model_validate(data)
     except ValidationError as err:
         problems = [_from_pydantic(e, data, source, node, locations) for e in err.errors()]
         problems += specs.pop(_PROBLEMS, [])
@@ -378,6 +383,19 @@ def _validate(data, *, source=None, node=None, locations=None) -> Spacecraft:
 
 
 _PROBLEMS = "_problems"
+
+
+def _model_validate(data) -> Spacecraft:
+    """``Spacecraft.model_validate`` with the physics checks of all bodies in one batched pass.
+
+    Any problem, or a value within rounding of a threshold, and the description is validated
+    again body by body, which reports every problem as the objects' own checks word them.
+    """
+    try:
+        spacecraft = Spacecraft.model_validate(data, context={DEFER: True})
+    except ValidationError:
+        return Spacecraft.model_validate(data)
+    return spacecraft if physics_ok(spacecraft) else Spacecraft.model_validate(data)
 
 
 def _uncertain_specs(data: Mapping, source, node, locations) -> tuple[dict, dict]:

@@ -29,6 +29,7 @@ from pydantic import (
     ConfigDict,
     Field,
     PrivateAttr,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -36,6 +37,7 @@ from pydantic import (
 from ..core.assembly import rigid_mass_matrix
 from ..core.checks import TOLERANCE, inertia_message, residual_mass_eigenvalue
 from ..kinematics import rotation_matrix, skew
+from .physics import deferred
 
 __all__ = [
     "Inertia",
@@ -83,7 +85,7 @@ def _column(value: Any) -> Any:
     """Accept a 3x1 column written as nested lists (as SDT's ``[x; y; z]``)."""
     if isinstance(value, np.ndarray):
         value = value.tolist()
-    if isinstance(value, (list, tuple)) and value and all(
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (list, tuple)) and all(
         isinstance(v, (list, tuple)) and len(v) == 1 for v in value
     ):
         return [v[0] for v in value]
@@ -127,8 +129,9 @@ class Inertia(_Frozen):
         return value
 
     @model_validator(mode="after")
-    def _physical(self) -> Inertia:
-        check_inertia(self.matrix)
+    def _physical(self, info: ValidationInfo) -> Inertia:
+        if not deferred(info):
+            check_inertia(self.matrix)
         return self
 
     @property
@@ -322,7 +325,9 @@ class FlexibleBody(_Frozen):
     _unique = field_validator("appendages")(classmethod(lambda cls, v: _unique_names(v)))
 
     @model_validator(mode="after")
-    def _residual_mass(self) -> FlexibleBody:
+    def _residual_mass(self, info: ValidationInfo) -> FlexibleBody:
+        if deferred(info):
+            return self
         smallest, scale = residual_mass_eigenvalue(self.mass, np.array(self.cg), self.inertia.matrix,
                                                    self.participation_at_anchor())
         if smallest <= TOLERANCE * scale:
@@ -511,7 +516,9 @@ class Appendage(_Frozen):
 
     @field_validator("orientation")
     @classmethod
-    def _rotation(cls, rows: list[list[float]]) -> list[list[float]]:
+    def _rotation(cls, rows: list[list[float]], info: ValidationInfo) -> list[list[float]]:
+        if deferred(info):
+            return rows
         m = np.array(rows)
         err = np.abs(m.T @ m - np.eye(3)).max()
         if err > 1e-6:

@@ -22,6 +22,7 @@ and the parameters in ``Spacecraft.uncertain``, a mapping from field path to
 from __future__ import annotations
 
 import re
+from itertools import chain
 from typing import Any
 
 from pydantic import Field, field_validator, model_validator
@@ -154,17 +155,56 @@ def extract_uncertain(data: Any, loc: tuple = ()) -> tuple[Any, dict[tuple, Any]
     """
     found: dict[tuple, Any] = {}
 
+    # One pass over the data that copies only the containers holding an uncertain number (the rest is
+    # returned as given): a description of 10,000 appendages is a million numbers, mostly in lists of
+    # plain numbers, which the set of their types skips at C speed without a call per list.
+    def plain(v) -> bool:
+        kind = type(v)
+        if kind in _LEAVES:
+            return True
+        if kind is not list:
+            return False
+        kinds = set(map(type, v))
+        return kinds <= _LEAVES or (kinds == _LIST and set(map(type, chain.from_iterable(v))) <= _LEAVES)
+
     def walk(value, here):
-        if _is_spec(value) and value is not data:  # the description itself is not a number
+        kind = type(value)
+        if kind is dict or (kind is not list and isinstance(value, dict)):
+            if "nominal" in value and value is not data:  # the description itself is not a number
+                found[here] = value
+                return value["nominal"]
+            copy = None if kind is dict else dict(value)
+            for k, v in value.items():
+                if plain(v) or (here == () and k == "uncertain"):
+                    continue
+                new = walk(v, (*here, k))
+                if new is not v:
+                    if copy is None:
+                        copy = dict(value)
+                    copy[k] = new
+            return value if copy is None else copy
+        if kind is list or isinstance(value, list):
+            copy = None if kind is list else list(value)
+            for i, v in enumerate(value):
+                if plain(v):
+                    continue
+                new = walk(v, (*here, i))
+                if new is not v:
+                    if copy is None:
+                        copy = list(value)
+                    copy[i] = new
+            return value if copy is None else copy
+        if isinstance(value, UncertainReal):
             found[here] = value
-            return value.nominal if isinstance(value, UncertainReal) else value["nominal"]
-        if isinstance(value, dict):
-            return {k: (v if here == () and k == "uncertain" else walk(v, (*here, k))) for k, v in value.items()}
-        if isinstance(value, list):
-            return [walk(v, (*here, i)) for i, v in enumerate(value)]
+            return value.nominal
         return value
 
     return walk(data, loc), found
+
+
+#: Types of the values that cannot hold an uncertain number.
+_LEAVES = frozenset({float, int, str, bool, type(None)})
+_LIST = {list}
 
 
 def inline_uncertain(data: Any, uncertain: dict[str, UncertainReal], prefix: tuple = ()) -> Any:

@@ -1,0 +1,107 @@
+"""The physics checks of a whole description at once (numpy over all its bodies).
+
+Each description object checks its own physics when it is made (an inertia
+is realisable, a direction cosine matrix is a proper rotation, modal data
+leave a positive definite residual mass: see :mod:`satdyn.description.schema`).
+One 3x3 or 6x6 eigenvalue problem per body costs far more than the rest of
+its validation, so validating a raw description (:func:`satdyn.validate`,
+:func:`satdyn.load`) first builds the objects with these checks deferred and
+then runs them in one batched pass over every body (:func:`physics_ok`).
+Only when that pass finds a problem, or a value within rounding of a
+threshold, is the description validated again body by body: the problems
+reported, their order and their messages are those of the body-by-body
+checks.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..core.assembly import rigid_mass_matrix
+from ..core.checks import TOLERANCE
+from ..core.tree import nested_floats
+
+__all__ = ["DEFER", "deferred", "physics_ok"]
+
+#: Key of the pydantic validation context that defers the per-body physics checks.
+DEFER = "satdyn_defer_physics"
+
+#: Values this close (relative) to a threshold are decided by the body-by-body check.
+_MARGIN = 1e-12
+
+
+def deferred(info: Any) -> bool:
+    """Whether the validation under way defers its physics checks to :func:`physics_ok`."""
+    context = getattr(info, "context", None)
+    return bool(context) and bool(context.get(DEFER))
+
+
+def physics_ok(spacecraft) -> bool:
+    """Whether every body of a description built with deferred checks passes them, decided in one pass.
+
+    ``False`` means: validate again body by body (a problem was found, or a
+    value lies within rounding of a threshold).
+    """
+    inertias: list = []
+    rotations: list = []
+    flexible: list = []
+    _collect(spacecraft.hub, spacecraft.appendages, inertias, rotations, flexible)
+    if inertias and not _inertias_ok(nested_floats(inertias, (3, 3))):
+        return False
+    if rotations and not _rotations_ok(nested_floats(rotations, (3, 3))):
+        return False
+    by_count: dict[int, list] = {}
+    for body in flexible:
+        by_count.setdefault(len(body.modes.participation), []).append(body)
+    return all(_residual_ok(bodies) for bodies in by_count.values())
+
+
+def _matrix(i) -> list:
+    return [[i.xx, i.xy, i.xz], [i.xy, i.yy, i.yz], [i.xz, i.yz, i.zz]]
+
+
+def _collect(hub, appendages, inertias: list, rotations: list, flexible: list) -> None:
+    inertias.append(_matrix(hub.inertia))
+    for app in appendages:
+        rotations.append(app.orientation)
+        body = app.body
+        kind = body.type
+        if kind == "assembly":
+            _collect(body.hub, body.appendages, inertias, rotations, flexible)
+        elif kind != "spinner":
+            inertias.append(_matrix(body.inertia))
+            if kind == "flexible":
+                flexible.append(body)
+
+
+def _inertias_ok(m: np.ndarray) -> bool:
+    """Positive definite and the triangle inequality (see core.checks.inertia_message), with a margin."""
+    eig = np.linalg.eigvalsh(m)
+    scale = np.maximum(np.abs(eig).max(axis=-1), 1e-300)
+    definite = eig[..., 0] > (TOLERANCE + _MARGIN) * scale
+    triangle = eig[..., 0] + eig[..., 1] >= eig[..., 2] * (1 - TOLERANCE) + _MARGIN * scale
+    return bool(np.all(definite & triangle))
+
+
+def _rotations_ok(m: np.ndarray) -> bool:
+    """Orthonormal columns within 1e-6 and det = +1 (see schema.Appendage._rotation), with a margin."""
+    err = np.abs(np.swapaxes(m, -1, -2) @ m - np.eye(3)).max(axis=(-2, -1))
+    return bool(np.all(err < 1e-6 * (1 - 1e-6)) and np.all(np.linalg.det(m) > 0.5))
+
+
+def _residual_ok(bodies: list) -> bool:
+    """D_P - L_P^T L_P positive definite (see schema.FlexibleBody._residual_mass), with a margin."""
+    mass = np.array([b.mass for b in bodies])
+    cg = nested_floats([b.cg for b in bodies], (3,))
+    inertia = nested_floats([_matrix(b.inertia) for b in bodies], (3, 3))
+    lp = nested_floats([b.modes.participation for b in bodies], (len(bodies[0].modes.participation), 6))
+    at_cg = np.array([b.modes.reference == "cg" for b in bodies])
+    if at_cg.any():  # L_P = L_A tau_AP (schema.FlexibleBody.participation_at_anchor)
+        lp[at_cg] = np.stack([b.participation_at_anchor() for b, c in zip(bodies, at_cg) if c])
+    d = rigid_mass_matrix(mass, cg, inertia)
+    residual = d - np.swapaxes(lp, -1, -2) @ lp
+    smallest = np.linalg.eigvalsh(0.5 * (residual + np.swapaxes(residual, -1, -2)))[..., 0]
+    scale = np.abs(np.linalg.eigvalsh(d)).max(axis=-1)
+    return bool(np.all(smallest > (TOLERANCE + _MARGIN) * scale))

@@ -1,0 +1,184 @@
+"""Validation of a whole description at once gives what the body-by-body checks give.
+
+``satdyn.validate`` builds the description objects with their physics checks
+deferred, runs the checks over all bodies at once, and falls back on the
+objects' own checks for any problem or any value within rounding of a
+threshold. These tests hold it to ``Spacecraft.model_validate`` (every object
+checking itself) and to the copying extraction of uncertain numbers it replaces.
+"""
+
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from strategies import spacecraft_dicts
+
+import satdyn
+from satdyn import DescriptionError
+from satdyn.core.tree import nested_floats
+from satdyn.description.physics import physics_ok
+from satdyn.description.schema import Spacecraft
+from satdyn.description.uncertain import UncertainReal, extract_uncertain
+from satdyn.samples import flexible_spacecraft
+
+from .test_validation import GOOD, mutated
+
+
+def copying_extraction(data, loc=()):
+    """The extraction as it was: a copy of every container, uncertain numbers replaced by their nominal value."""
+    found = {}
+
+    def walk(value, here):
+        if isinstance(value, UncertainReal) or (isinstance(value, dict) and "nominal" in value):
+            found[here] = value
+            return value.nominal if isinstance(value, UncertainReal) else value["nominal"]
+        if isinstance(value, dict):
+            return {k: (v if here == () and k == "uncertain" else walk(v, (*here, k))) for k, v in value.items()}
+        if isinstance(value, list):
+            return [walk(v, (*here, i)) for i, v in enumerate(value)]
+        return value
+
+    return walk(data, loc), found
+
+
+def body_by_body(data) -> Spacecraft:
+    return Spacecraft.model_validate(data)
+
+
+def outcome(validate, data):
+    """The description, or the text of the error."""
+    try:
+        return validate(data)
+    except DescriptionError as err:
+        return str(err)
+
+
+def unbatched(data, **options) -> Spacecraft:
+    """``satdyn.validate`` as it was: every object checks its own physics."""
+    import satdyn.description.loading as loading
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(loading, "_model_validate", Spacecraft.model_validate)
+        return satdyn.validate(data, **options)
+
+
+@settings(max_examples=25, deadline=None)
+@given(spacecraft_dicts())
+def test_random_descriptions_validate_as_body_by_body(data):
+    assert satdyn.validate(data) == body_by_body(data)
+
+
+@pytest.mark.parametrize("name", ["Spacecraft1.yaml", "Spacecraft2.yaml", "Spacecraft5.yaml", "dataCMG.yaml", "TwoLinkArm.yaml", "Spacecraft1u.yaml"])
+def test_examples_validate_as_body_by_body(examples, name):
+    import yaml
+
+    data = yaml.safe_load((examples / name).read_text())
+    nominal, _ = copying_extraction(dict(data))
+    nominal.pop("uncertain", None)
+    sc = satdyn.validate(data)
+    assert sc.model_copy(update={"uncertain": {}}) == body_by_body(nominal)
+
+
+def test_many_flexible_appendages_validate_as_body_by_body():
+    data = flexible_spacecraft(200, 4, seed=3, as_dict=True)
+    assert physics_ok(Spacecraft.model_validate(data))
+    assert satdyn.validate(data) == body_by_body(data)
+
+
+@pytest.mark.parametrize("changes", [
+    {"hub__inertia": {"xx": 1, "yy": 1, "zz": 3}},
+    {"hub__inertia": {"xx": 1, "yy": 1, "zz": 1, "xy": 2}},
+    {"appendages__0__orientation": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]},
+    {"appendages__0__orientation": [[1, 0.1, 0], [0, 1, 0], [0, 0, 1]]},
+    {"appendages__0__body__modes__participation": [[0, 0, 10.0, 0.5, 0, 0]]},
+    {"appendages__0__body__inertia": {"xx": 1, "yy": 0.2, "zz": 3}},
+])
+def test_each_physics_problem_is_found_by_the_batched_pass(changes):
+    data = mutated(**changes)
+    with pytest.raises(DescriptionError) as bulk:
+        satdyn.validate(data, source="sat.yaml")
+    with pytest.raises(DescriptionError) as single:
+        unbatched(data, source="sat.yaml")
+    assert str(bulk.value) == str(single.value)
+    # the batched pass alone refuses it (so the fallback is what reports it)
+    from satdyn.description.physics import DEFER
+
+    assert not physics_ok(Spacecraft.model_validate(data, context={DEFER: True}))
+
+
+def test_problems_everywhere_are_all_reported():
+    data = mutated(hub__mass=-1.0, appendages__0__body__inertia={"xx": 1, "yy": 1, "zz": 3},
+                   appendages__0__orientation=[[1, 0, 0], [0, 1, 0], [0, 0, -1]])
+    with pytest.raises(DescriptionError) as info:
+        satdyn.validate(data)
+    paths = [p.path for p in info.value.problems]
+    assert paths == ["hub.mass", "appendages[0].orientation", "appendages[0].body.inertia"]
+
+
+@pytest.mark.parametrize("changes", [
+    # on the triangle inequality: accepted by the object's check, decided by it (within the margin)
+    {"hub__inertia": {"xx": 1, "yy": 1, "zz": 2 / (1 - 1e-9)}},
+    # orthonormal within 1e-6 by a hair
+    {"appendages__0__orientation": [[1, 0, 0], [0, 1, 0], [0, 0, 1 + 4.9999995e-7]]},
+])
+def test_values_at_a_threshold_are_decided_by_the_objects_checks(changes):
+    data = mutated(**changes)
+    from satdyn.description.physics import DEFER
+
+    assert not physics_ok(Spacecraft.model_validate(data, context={DEFER: True}))
+    assert outcome(satdyn.validate, data) == outcome(unbatched, data)
+
+
+def test_objects_made_in_python_still_check_themselves():
+    from satdyn.description import Inertia
+
+    with pytest.raises(ValueError, match="triangle inequality"):
+        Inertia(xx=1, yy=1, zz=3)
+
+
+# ------------------------------------------------------------- uncertain numbers
+
+_numbers = st.one_of(st.floats(allow_nan=False, width=64), st.integers(-5, 5), st.booleans(), st.none(),
+                     st.text(max_size=3))
+_spec = st.fixed_dictionaries({"name": st.sampled_from(["a", "b"]), "nominal": st.floats(-10, 10)},
+                              optional={"percentage": st.floats(1, 50)})
+_raw = st.recursive(st.one_of(_numbers, _spec),
+                    lambda inner: st.one_of(st.lists(inner, max_size=4),
+                                            st.dictionaries(st.sampled_from(["x", "y", "uncertain", "z"]), inner,
+                                                            max_size=3)),
+                    max_leaves=30)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.dictionaries(st.sampled_from(["hub", "appendages", "uncertain"]), _raw, max_size=3))
+def test_extraction_finds_and_replaces_what_the_copying_extraction_did(data):
+    before = copy.deepcopy(data)
+    nominal, found = extract_uncertain(dict(data))
+    expected, expected_found = copying_extraction(dict(data))
+    assert nominal == expected
+    assert found == expected_found and list(found) == list(expected_found)
+    assert data == before  # the input is not modified
+
+
+def test_extraction_of_validated_parameters_and_subclasses():
+    class Mapping(dict):
+        pass
+
+    spec = UncertainReal(name="m", nominal=3.0, percentage=10)
+    data = {"hub": Mapping(mass=spec, cg=[0.0, [1.0, Mapping(nominal=2.0)], 0.0])}
+    nominal, found = extract_uncertain(data)
+    assert nominal == {"hub": {"mass": 3.0, "cg": [0.0, [1.0, 2.0], 0.0]}}
+    assert type(nominal["hub"]) is dict
+    assert list(found) == [("hub", "mass"), ("hub", "cg", 1, 1)]
+
+
+@pytest.mark.parametrize("shape", [(3,), (3, 3), (6,), (2, 6)])
+def test_nested_floats_equal_numpy_array(shape):
+    rng = np.random.default_rng(0)
+    items = [rng.normal(size=shape).tolist() for _ in range(5)]
+    items[0] = np.asarray(items[0])  # arrays and lists alike
+    np.testing.assert_array_equal(nested_floats(items, shape), np.array([np.asarray(i) for i in items]))
