@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Sequence, Union
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
+from .core import realization
 from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
 from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
@@ -191,7 +192,7 @@ class Model:
             no limit). Large models answer :meth:`frequency_response` without one.
         """
         self._check_dense(max_states)
-        sys = control.ss(*direct_matrices(self.structure), inputs=list(self.acceleration_names),
+        sys = control.ss(*self._dense_matrices("direct"), inputs=list(self.acceleration_names),
                          outputs=list(self.force_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_direct")
         return _minimal(sys) if minimal else sys
@@ -223,10 +224,24 @@ class Model:
                 labels, sys = sys.output_labels_sdt, _minimal(sys)
                 sys.output_labels_sdt = labels
             return sys
-        sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
+        sys = control.ss(*self._dense_matrices("inverse"), inputs=list(self.force_names),
                          outputs=list(self.acceleration_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_inverse")
         return _minimal(sys) if minimal else sys
+
+    @cached_property
+    def _io(self) -> tuple[np.ndarray, np.ndarray]:
+        """The direct model's (B, C), shared by the dense direct and inverse models (states x channels)."""
+        return realization.io_matrices(self.structure)
+
+    def _dense_matrices(self, model: str) -> tuple[np.ndarray, ...]:
+        """(A, B, C, D) of the direct or inverse model; without ports, B and C are built once for both."""
+        sm = self.structure
+        if has_ports(self.tree):
+            return direct_matrices(sm) if model == "direct" else inverse_matrices(sm)
+        if model == "direct":
+            return (realization.state_matrix(sm), *self._io, sm.feedthrough)
+        return realization.inverse_matrices(sm, self._io)
 
     def _check_dense(self, max_states: int | None) -> None:
         nx = self.structure.n_states

@@ -22,7 +22,7 @@ import numpy as np
 from ..errors import ModelError
 from .assembly import StructuredModel
 
-__all__ = ["direct_matrices", "inverse_matrices", "mode_groups"]
+__all__ = ["direct_matrices", "inverse_matrices", "io_matrices", "mode_groups", "state_matrix"]
 
 
 def mode_groups(sm: StructuredModel) -> list[tuple[int, np.ndarray]]:
@@ -37,10 +37,15 @@ def mode_groups(sm: StructuredModel) -> list[tuple[int, np.ndarray]]:
 
 def direct_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(A, B, C, D) of the direct dynamics model (batched over the model's batch dimensions)."""
+    b, c = io_matrices(sm)
+    return state_matrix(sm), b, c, sm.feedthrough
+
+
+def io_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray]:
+    """(B, C) of the direct dynamics model, shared by the inverse (small: states x channels)."""
     batch = sm.batch_shape
     n = sm.size
     nx = sm.n_states
-    a = np.zeros(batch + (nx, nx))
     b = np.zeros(batch + (nx, n))
     c = np.zeros(batch + (n, nx))
     offset = 0
@@ -51,9 +56,6 @@ def direct_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.nda
         k = len(idx)
         pos = offset + np.arange(k)
         vel = pos + k
-        a[..., pos, vel] = 1.0
-        a[..., vel, pos] = -w2[..., idx]
-        a[..., vel, vel] = -dw[..., idx]
         b[..., vel, :] = -phi[..., idx, :]
         c[..., :, pos] = -np.swapaxes(phi[..., idx, :], -1, -2) * w2[..., None, idx]
         c[..., :, vel] = -np.swapaxes(phi[..., idx, :], -1, -2) * dw[..., None, idx]
@@ -63,18 +65,53 @@ def direct_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.nda
     h = sm.gyro_momentum
     c[..., :, offset::2] = -np.swapaxes(g[..., 1::2, :], -1, -2) * h[..., None, :]
     c[..., :, offset + 1::2] = np.swapaxes(g[..., 0::2, :], -1, -2) * h[..., None, :]
-    return a, b, c, sm.feedthrough
+    return b, c
 
 
-def inverse_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def state_matrix(sm: StructuredModel) -> np.ndarray:
+    """A of the direct model: one (eta, eta_dot) oscillator block per flexible body, zero for the tops."""
+    nx = sm.n_states
+    a = np.zeros(sm.batch_shape + (nx, nx))
+    offset = 0
+    w2 = sm.omega**2
+    dw = 2 * sm.zeta * sm.omega
+    for _, idx in mode_groups(sm):
+        k = len(idx)
+        pos = offset + np.arange(k)
+        vel = pos + k
+        a[..., pos, vel] = 1.0
+        a[..., vel, pos] = -w2[..., idx]
+        a[..., vel, vel] = -dw[..., idx]
+        offset += 2 * k
+    return a
+
+
+def _input_rows(sm: StructuredModel) -> list[slice]:
+    """The runs of states whose row of B can be non-zero: each body's mode velocities, the tops' states."""
+    rows, offset = [], 0
+    for _, idx in mode_groups(sm):
+        k = len(idx)
+        rows.append(slice(offset + k, offset + 2 * k))
+        offset += 2 * k
+    rows.append(slice(offset, sm.n_states))
+    return rows
+
+
+def inverse_matrices(sm: StructuredModel, io: tuple[np.ndarray, np.ndarray] | None = None
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(A, B, C, D) of the inverse dynamics model, the exact inverse of the direct one.
+
+    ``io``: the direct model's (B, C), if already built (:func:`io_matrices`).
+    The state matrix A - B D^-1 C is the direct one's updated in place on the
+    rows where B is not zero (the velocities and the tops' states).
 
     Raises
     ------
     ModelError
         If the residual mass is not positive definite (a degree of freedom without mass or inertia).
     """
-    a, b, c, d = direct_matrices(sm)
+    b, c = io_matrices(sm) if io is None else io
+    d = sm.feedthrough
     d = 0.5 * (d + np.swapaxes(d, -1, -2))
     try:
         np.linalg.cholesky(d)
@@ -86,4 +123,7 @@ def inverse_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.nd
     d_inv = np.linalg.inv(d)
     d_inv = 0.5 * (d_inv + np.swapaxes(d_inv, -1, -2))
     dc = d_inv @ c
-    return a - b @ dc, b @ d_inv, -dc, d_inv
+    a = state_matrix(sm)
+    for rows in _input_rows(sm):  # in place, run by run: no copy of A
+        a[..., rows, :] -= b[..., rows, :] @ dc
+    return a, b @ d_inv, -dc, d_inv
