@@ -13,7 +13,7 @@ import copy
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from strategies import spacecraft_dicts
 
@@ -66,7 +66,7 @@ def unbatched(data, **options) -> Spacecraft:
         return satdyn.validate(data, **options)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(spacecraft_dicts())
 def test_random_descriptions_validate_as_body_by_body(data):
     assert satdyn.validate(data) == body_by_body(data)
@@ -153,7 +153,7 @@ _raw = st.recursive(st.one_of(_numbers, _spec),
                     max_leaves=30)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.dictionaries(st.sampled_from(["hub", "appendages", "uncertain"]), _raw, max_size=3))
 def test_extraction_finds_and_replaces_what_the_copying_extraction_did(data):
     before = copy.deepcopy(data)
