@@ -30,6 +30,7 @@ from .core.ports import direct_matrices, has_ports, inverse_matrices, ported_mod
 from .core.tree import FlatTree, LocalData, Topology, flatten, place
 from .description.uncertain import parse_path
 from .errors import DescriptionError, ModelError, Problem
+from .threads import blas_kernel
 from .model import Model, Point, _response, _singular_values, channel_labels
 
 __all__ = ["ModelBatch", "build_batch", "parse_path"]
@@ -37,6 +38,7 @@ __all__ = ["ModelBatch", "build_batch", "parse_path"]
 _INERTIA = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1), "xz": (0, 2), "yz": (1, 2)}
 
 
+@blas_kernel
 def build_batch(spacecraft, parameters: Mapping[str, object] | None = None, *, joint_angles=None,
                 at: Point = "G") -> ModelBatch:
     """Build the models of ``spacecraft`` for a batch of parameter values at once.
@@ -330,6 +332,7 @@ class ModelBatch:
         """Dense (A, B, C, D) of every sample, batched (for small models)."""
         return inverse_matrices(self.structure) if model == "inverse" else direct_matrices(self.structure)
 
+    @blas_kernel
     def poles(self, model: str = "inverse") -> np.ndarray:
         """Eigenvalues of every sample's state matrix: shape (*B, n_states)."""
         a = self.state_matrices(model)[0]

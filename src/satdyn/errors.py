@@ -21,6 +21,7 @@ __all__ = [
     "RunInterrupted",
     "SubfileError",
     "FEError",
+    "SettingError",
 ]
 
 
@@ -200,3 +201,5 @@ class FEError(SatdynError, ValueError):
 
     def __reduce__(self):
         return type(self), (self.message, self.source, self.table, self.line)
+class SettingError(SatdynError, ValueError):
+    """An environment variable read by satdyn has an invalid value (e.g. ``SATDYN_BLAS_THREADS``)."""

@@ -22,6 +22,7 @@ from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
 from .description.schema import MAX_MAGNITUDE
 from .errors import ModelError
+from .threads import blas_kernel
 
 if TYPE_CHECKING:
     import control
@@ -376,6 +377,7 @@ def channel_labels(topology) -> tuple[str, ...]:
     return tuple(f"{label} {topology.hub_name}" for label in RIGID_LABELS) + topology.joint_labels
 
 
+@blas_kernel
 def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.ndim != 1:
@@ -387,6 +389,7 @@ def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
     raise ValueError(f"model must be 'inverse' or 'direct'; got {model!r}")
 
 
+@blas_kernel
 def _singular_values(structure: StructuredModel, omega, model: str) -> np.ndarray:
     """Singular values (..., F, n), largest first; the inverse model's are 1/sigma of the direct one's."""
     if model == "inverse":

@@ -38,6 +38,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..errors import DescriptionError, ModelError, RunInterrupted
+from ..threads import blas_kernel
 from .analysis import oscillatory_modes
 from .model import UncertainModel, uncertain_model
 from .parameters import random_values
@@ -76,6 +77,7 @@ def block_size(n_channels: int, n_freq: int, n_states: int) -> int:
     return max(1, BLOCK_ELEMENTS // max(n_freq * n_channels**2, n_states**2, 1))
 
 
+@blas_kernel
 def _run_chunk(chunk: _Chunk, umodel: UncertainModel, omega: np.ndarray, model: str, n_modes: int,
                block: int, on_block=None) -> dict:
     """Every per-sample number and the partial reductions of one chunk (runs on a worker).
