@@ -17,6 +17,7 @@ import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
 from .core import realization
+from .core.frequency import singular_values
 from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
 from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
@@ -393,8 +394,8 @@ def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
 def _singular_values(structure: StructuredModel, omega, model: str) -> np.ndarray:
     """Singular values (..., F, n), largest first; the inverse model's are 1/sigma of the direct one's."""
     if model == "inverse":
-        return 1.0 / np.linalg.svd(_response(structure, omega, "direct"), compute_uv=False)[..., ::-1]
-    return np.linalg.svd(_response(structure, omega, model), compute_uv=False)
+        return 1.0 / singular_values(_response(structure, omega, "direct"))[..., ::-1]
+    return singular_values(_response(structure, omega, model))
 
 
 def _unique_ids(ids: list[str]) -> tuple[str, ...]:

@@ -17,10 +17,14 @@ import numpy as np
 
 from .assembly import StructuredModel
 
-__all__ = ["direct_response", "inverse_response"]
+__all__ = ["direct_response", "inverse_response", "singular_values"]
 
 #: Complex entries of the (frequencies x modes) fractions held at once.
 CHUNK_ELEMENTS = 2_000_000
+
+#: Largest squared condition number sigma_1^2 / sigma_n^2 for which the singular values come from the
+#: eigenvalues of M^H M: their relative error, about n eps kappa^2, stays below 1e-13.
+EIGEN_CONDITION = 75.0
 
 
 def direct_response(sm: StructuredModel, s) -> np.ndarray:
@@ -55,3 +59,28 @@ def direct_response(sm: StructuredModel, s) -> np.ndarray:
 def inverse_response(sm: StructuredModel, s) -> np.ndarray:
     """The inverse model at ``s``: the inverse of the (6 + joints) matrix M(s) at each frequency."""
     return np.linalg.inv(direct_response(sm, s))
+
+
+def singular_values(m: np.ndarray) -> np.ndarray:
+    """Singular values of a stack of square matrices (..., n, n), largest first: shape (..., n).
+
+    The square roots of the eigenvalues of the Hermitian M^H M, a small
+    eigenproblem about twice as fast as the SVD on batches of 6 x 6 responses;
+    the eigenvalues are exact to eps |M|^2, so a singular value sigma_i comes
+    out to a relative eps (sigma_1 / sigma_i)^2. Where that would exceed about
+    1e-13 (sigma_1^2 / sigma_n^2 above :data:`EIGEN_CONDITION`, near the
+    resonances), the matrix goes through the SVD instead, whose singular values
+    are exact to eps sigma_1.
+    """
+    m = np.asarray(m)
+    h = np.conj(np.swapaxes(m, -1, -2)) @ m
+    try:
+        lam = np.linalg.eigvalsh(h)[..., ::-1]
+    except np.linalg.LinAlgError:  # not finite: the SVD's behaviour, as before
+        return np.linalg.svd(m, compute_uv=False)
+    # also refuses lambda_n <= 0 and NaN, whose SVD says what is wrong
+    accurate = lam[..., -1] * EIGEN_CONDITION >= lam[..., 0]
+    sv = np.sqrt(np.maximum(lam, 0.0))
+    if not accurate.all():
+        sv[~accurate] = np.linalg.svd(m[~accurate], compute_uv=False)
+    return sv
