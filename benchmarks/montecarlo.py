@@ -69,21 +69,34 @@ def spacecraft1u():
 
 
 def breakdown(umodel, samples: int) -> dict:
-    """Where a block's time goes: the build, the singular values at 200 frequencies, the eigenvalues."""
+    """Where a block's time goes: the build, the singular values at 200 frequencies, the eigenvalues.
+
+    Beside them, measured in the same loop: the singular values as they were computed before (the
+    SVD of every 6 x 6 response) and the largest difference between the two.
+    """
+    from satdyn.model import _response
+    from satdyn.threads import limited_blas
+
     values = umodel.random_values(samples, seed=0)
     omega = umodel.nominal.default_omega(200)
-    times = {"build": [], "singular_values": [], "poles": []}
-    for _ in range(5):  # best of 5
-        t0 = time.perf_counter()
-        batch = umodel.batch(values)
-        t1 = time.perf_counter()
-        batch.singular_values(omega)
-        t2 = time.perf_counter()
-        batch.poles()
-        t3 = time.perf_counter()
-        for key, dt in zip(times, (t1 - t0, t2 - t1, t3 - t2)):
-            times[key].append(dt)
-    return {"samples": samples, **{f"{key}_us_per_sample": min(t) / samples * 1e6 for key, t in times.items()}}
+    times = {"build": [], "singular_values": [], "singular_values_svd": [], "poles": []}
+    with limited_blas():
+        for _ in range(5):  # best of 5
+            t0 = time.perf_counter()
+            batch = umodel.batch(values)
+            t1 = time.perf_counter()
+            sv = batch.singular_values(omega)
+            t2 = time.perf_counter()
+            svd = 1.0 / np.linalg.svd(_response(batch.structure, omega, "direct"), compute_uv=False)[..., ::-1]
+            t3 = time.perf_counter()
+            batch.poles()
+            t4 = time.perf_counter()
+            for key, dt in zip(times, (t1 - t0, t2 - t1, t3 - t2, t4 - t3)):
+                times[key].append(dt)
+    difference = float(np.abs(sv - np.moveaxis(svd, -2, -1)).max() / np.abs(svd).max())
+    return {"samples": samples, **{f"{key}_us_per_sample": min(t) / samples * 1e6 for key, t in times.items()},
+            "svd_over_eigen": min(times["singular_values_svd"]) / min(times["singular_values"]),
+            "max_relative_difference_to_svd": difference}
 
 
 def run(umodel, n: int, workers: int, chunk_size: int) -> dict:
@@ -131,10 +144,12 @@ def main(argv=None) -> int:
                "channels": len(nominal.channels), "states": nominal.structure.n_states, "frequencies": 200,
                "block_samples": block, "block_elements": BLOCK_ELEMENTS,
                "breakdown": breakdown(umodel, block), "runs": []}
+    load_start = os.getloadavg()[0]
     sizes = [20_000] if args.quick else [100_000, 1_000_000] if args.large else [100_000]
     for n in sizes:
         results["runs"].append(run(umodel, n, args.workers, args.chunk_size))
         print(render_run(results["runs"][-1]), flush=True)
+    results["load_average"] = [load_start, os.getloadavg()[0]]
     results["max_rss_MB"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     Path(args.output).write_text(json.dumps(results, indent=1, default=float) + "\n")
     print(render(results))
@@ -158,6 +173,9 @@ def render(r: dict) -> str:
            f"   per sample, blocks of {b['samples']}: build {b['build_us_per_sample']:.1f} us, singular values "
            f"{b['singular_values_us_per_sample']:.0f} us ({100 * b['singular_values_us_per_sample'] / total:.0f} %), "
            f"eigenvalues {b['poles_us_per_sample']:.1f} us",
+           f"   singular values by the SVD as before: {b['singular_values_svd_us_per_sample']:.0f} us "
+           f"(x{b['svd_over_eigen']:.2f}); largest difference {b['max_relative_difference_to_svd']:.1e} relative",
+           f"   load average {r['load_average'][0]:.1f} at the start, {r['load_average'][1]:.1f} at the end",
            f"   {'n':>9} {'serial s':>9} {'samples/s':>9}  {'local s':>9} {'start':>6} {'samples/s':>9} "
            f"{'compute/s':>9}  {'speedup':>6} {'(comp)':>6}  identical   ({workers} workers)"]
     out += [render_run(row) for row in r["runs"]]

@@ -46,6 +46,7 @@ _ACCEL = ("accel_x", "accel_y", "accel_z", "ang_accel_x", "ang_accel_y", "ang_ac
 _FORCE = ("force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z")
 
 
+@blas_kernel
 def build_model(spacecraft, at: Point = "G") -> Model:
     """Build the linear dynamics model of a spacecraft.
 
@@ -177,6 +178,7 @@ class Model:
         return tuple(names)
 
     # ---------------------------------------------------------- models
+    @blas_kernel
     def direct_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
         """The direct dynamics model: accelerations at the reference point -> forces.
 
@@ -199,6 +201,7 @@ class Model:
                          name=f"{identifier(self.name)}_direct")
         return _minimal(sys) if minimal else sys
 
+    @blas_kernel
     def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES, *,
                       points: Sequence = (), attitude: bool = False) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.

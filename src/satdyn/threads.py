@@ -17,8 +17,9 @@ variable ``SATDYN_BLAS_THREADS`` says otherwise (an integer >= 1, or
 Monte Carlo chunks (serial or on Dask workers, where the workers' processes
 times their threads times this number should not exceed the cores:
 :func:`satdyn.uncertain.monte_carlo` runs one thread per worker process),
-the batched builds and their responses, singular values and poles, and a
-model's structured frequency response. The library's setting is restored
+building a model (``build_model``, its dense direct and inverse models), the
+batched builds and their responses, singular values and poles, and a model's
+structured frequency response. The library's setting is restored
 when a kernel returns. :func:`limited_blas` applies it to any block of code.
 """
 
