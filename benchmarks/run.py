@@ -171,9 +171,7 @@ def bench_frequency(n=200, n_modes=10, n_freq=1000, dense_frequencies=None):
     capped = len(subset) < n_freq
     return {"appendages": n, "states": dense.nstates, "frequencies": n_freq, "satdyn_s": min(times),
             "satdyn_worst_s": max(times), "dense_frequencies": len(subset), "python_control_s": t_dense,
-            "python_control_estimated_all_s": t_dense * n_freq / len(subset),
-            "ratio": t_dense / min(times), "ratio_is_lower_bound": capped,
-            "ratio_estimated": t_dense * n_freq / len(subset) / min(times), "max_relative_difference": err}
+            "ratio": t_dense / min(times), "ratio_is_lower_bound": capped, "max_relative_difference": err}
 
 
 def bench_arm(n_configs=10_000):
@@ -328,7 +326,7 @@ def render(r: dict) -> str:
                    f"frequencies: satdyn {f['satdyn_s']:.4f} s (worst {f['satdyn_worst_s']:.4f}), "
                    f"control.frequency_response {f['python_control_s']:.2f} s at {f['dense_frequencies']} of them, "
                    f"ratio {bound}{f['ratio']:.0f}"
-                   + (f" (estimated for all: {f['python_control_estimated_all_s']:.0f} s, x{f['ratio_estimated']:.0f})"
+                   + (" (a lower bound: the dense response at all frequencies takes longer)"
                       if f["ratio_is_lower_bound"] else "")
                    + f", max rel diff {f['max_relative_difference']:.1e}")
         out.append(loads("frequency_response"))
