@@ -64,6 +64,10 @@ def _matrix(i) -> list:
 
 def _collect(hub, appendages, inertias: list, rotations: list, flexible: list) -> None:
     inertias.append(_matrix(hub.inertia))
+    _collect_appendages(appendages, inertias, rotations, flexible)
+
+
+def _collect_appendages(appendages, inertias: list, rotations: list, flexible: list) -> None:
     for app in appendages:
         rotations.append(app.orientation)
         body = app.body
@@ -74,6 +78,8 @@ def _collect(hub, appendages, inertias: list, rotations: list, flexible: list) -
             inertias.append(_matrix(body.inertia))
             if kind == "flexible":
                 flexible.append(body)
+                if body.appendages:  # attached at its ports
+                    _collect_appendages(body.appendages, inertias, rotations, flexible)
 
 
 def _inertias_ok(m: np.ndarray) -> bool:

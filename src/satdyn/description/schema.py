@@ -326,16 +326,17 @@ class FlexibleBody(_Frozen):
 
     @model_validator(mode="after")
     def _residual_mass(self, info: ValidationInfo) -> FlexibleBody:
-        if deferred(info):
+        if not deferred(info):  # else checked for all bodies at once (description.physics)
+            smallest, scale = residual_mass_eigenvalue(self.mass, np.array(self.cg), self.inertia.matrix,
+                                                       self.participation_at_anchor())
+            if smallest <= TOLERANCE * scale:
+                raise ValueError(
+                    "modal data are inconsistent with the body's mass: the residual mass "
+                    f"D_P - L_P^T L_P must be positive definite; smallest eigenvalue {smallest:.6g} "
+                    "(check the participation factors, their reference point and the mass)"
+                )
+        if not self.ports and not self.appendages:
             return self
-        smallest, scale = residual_mass_eigenvalue(self.mass, np.array(self.cg), self.inertia.matrix,
-                                                   self.participation_at_anchor())
-        if smallest <= TOLERANCE * scale:
-            raise ValueError(
-                "modal data are inconsistent with the body's mass: the residual mass "
-                f"D_P - L_P^T L_P must be positive definite; smallest eigenvalue {smallest:.6g} "
-                "(check the participation factors, their reference point and the mass)"
-            )
         from .ports import port_problems
 
         problems = port_problems(self)
