@@ -201,5 +201,7 @@ class FEError(SatdynError, ValueError):
 
     def __reduce__(self):
         return type(self), (self.message, self.source, self.table, self.line)
+
+
 class SettingError(SatdynError, ValueError):
     """An environment variable read by satdyn has an invalid value (e.g. ``SATDYN_BLAS_THREADS``)."""
