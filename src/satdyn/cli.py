@@ -6,13 +6,15 @@ Commands: ``model`` (summary), ``export`` (matrices to .mat/.npz/.json),
 Carlo over the uncertain parameters, :mod:`satdyn.cli_sample`).
 
 Exit status: 0 on success, 1 for invalid input (the message says what and
-where, without a traceback), 2 for a usage error.
+where, without a traceback), 2 for a usage error (argparse's, and options that
+do not fit together or name no channel: :class:`_UsageError`), 130 for Ctrl-C.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import sys
 import warnings
@@ -86,7 +88,7 @@ def _parser() -> argparse.ArgumentParser:
     plot.add_argument("--inputs", metavar="LIST", type=_channel_list, help="input channels (overrides --channels)")
     plot.add_argument("--outputs", metavar="LIST", type=_channel_list,
                       help="output channels (overrides --channels)")
-    plot.add_argument("--tfinal", metavar="T", type=float, help="final time of --impulse/--step (s)")
+    plot.add_argument("--tfinal", metavar="T", type=_duration, help="final time of --impulse/--step (s)")
     plot.add_argument("--integrate", metavar="N", type=int, choices=(0, 1, 2),
                       help="integrate the outputs N times for --impulse/--step (default 2 for the inverse "
                            "model: positions and angles; 0 for the direct model)")
@@ -110,6 +112,15 @@ def _parser() -> argparse.ArgumentParser:
     demo.add_argument("--only", metavar="NAME", nargs="+",
                       help="run only these sessions (" + " ".join(SESSIONS) + ")")
     demo.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
+
+    examples = sub.add_parser(
+        "examples", help="copy the example files (the guide's spacecraft, .m and YAML) into a folder",
+        description="Copy the example files shipped with satdyn (the SDT guide's spacecraft as .m data files "
+                    "and YAML descriptions, satdyn.EXAMPLES) into DIR, as plain files: a copy to edit, "
+                    "wherever satdyn is installed. Files already in DIR are kept unless --force.")
+    examples.add_argument("output", metavar="DIR", help="folder to copy them into (created if needed)")
+    examples.add_argument("--force", action="store_true", help="replace files of the same name in DIR")
+    examples.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
     from .cli_sample import add_sample_parser
 
     add_sample_parser(sub)
@@ -125,7 +136,15 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         type=_global_assignment,
                         help="give a global variable of an SDT .m file (repeatable): a number or a MATLAB "
                              "vector, e.g. --set angles=[10,20,-5,-25]")
+    add_subfile_root(parser)
     parser.add_argument("--debug", action="store_true", help="show the Python traceback on errors")
+
+
+def add_subfile_root(parser: argparse.ArgumentParser) -> None:
+    """``--subfile-root DIR``: widen the folder tree sub-files may come from."""
+    parser.add_argument("--subfile-root", metavar="DIR",
+                        help="folder tree the description's sub-files may come from (default: the folder of "
+                             "FILE; sub-files outside it, or symbolic links leaving it, are refused)")
 
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -175,25 +194,55 @@ def _global_assignment(text: str):
         raise argparse.ArgumentTypeError(str(err)) from None
 
 
+#: Longest channel range of --inputs/--outputs/--channels (a model has far fewer channels).
+_MAX_CHANNELS = 100_000
+
+
 def _channel_list(text: str) -> list:
     """``"1,3,5"``, ``"4:10"``, labels or signal names -> a list of ints (1-based) and names."""
     out: list = []
     for item in (x.strip() for x in text.split(",")):
         if not item:
             continue
-        m = re.fullmatch(r"(\d+)\s*:\s*(\d+)", item)
+        m = re.fullmatch(r"(\d{1,9})\s*:\s*(\d{1,9})", item)
         if m:
             lo, hi = int(m.group(1)), int(m.group(2))
             if hi < lo:
                 raise argparse.ArgumentTypeError(f"empty range {item!r}")
+            if hi - lo >= _MAX_CHANNELS:
+                raise argparse.ArgumentTypeError(f"range {item!r} has more than {_MAX_CHANNELS:,} channels")
             out += list(range(lo, hi + 1))
-        elif item.isdigit():
+        elif item.isdigit() and len(item) <= 9:
             out.append(int(item))
         else:
             out.append(item)
     if not out:
         raise argparse.ArgumentTypeError(f"no channel in {text!r}")
     return out
+
+
+def _duration(text: str) -> float:
+    """A finite time > 0 (s)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a time in seconds; got {text!r}") from None
+    if not (math.isfinite(value) and 0 < value <= 1e9):
+        raise argparse.ArgumentTypeError(f"must be a finite time > 0 and at most 1e9 s; got {text!r}")
+    return value
+
+
+def _output_folder(path: str) -> None:
+    """Refuse, before any work, an output file whose folder does not exist."""
+    folder = Path(path).parent
+    if not folder.is_dir():
+        what = "is not a folder" if folder.exists() else "does not exist"
+        raise _UsageError(f"-o {path}: the folder {str(folder)!r} {what}")
+
+
+def _title(args, default: str) -> str:
+    """The figure's title: --title is plain text (its '$' do not start mathematical text)."""
+    return args.title.replace("$", r"\$") if args.title else default
 
 
 def _point(text: str):
@@ -207,16 +256,38 @@ def _point(text: str):
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; returns the exit status."""
+    """Run the command line; returns the exit status.
+
+    Whatever goes wrong ends in one line on stderr and status 1: satdyn's own
+    errors (invalid input), an operating-system error, and, as a last line of
+    defence, any other failure of the computation (a numerical failure, memory);
+    ``--debug`` shows the traceback instead. Control characters of what is
+    printed (names, messages of data files) are escaped: a description cannot
+    drive the terminal.
+    """
+    out, err_stream = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = _Escaping(out), _Escaping(err_stream, keep="\n\t\r")
+    try:
+        return _main(argv)
+    finally:
+        sys.stdout, sys.stderr = out, err_stream
+
+
+def _main(argv) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()
         return 2
+    debug = getattr(args, "debug", False)
     try:
         return _run(args)
+    except _UsageError as err:
+        hint = "" if "(see '" in str(err) else f" (see 'satdyn {args.command} --help')"
+        print(f"satdyn: error: {err}{hint}", file=sys.stderr)
+        return 2
     except SatdynError as err:
-        if args.debug:
+        if debug:
             raise
         print(f"satdyn: error: {err}", file=sys.stderr)
         return 1
@@ -224,10 +295,61 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except OSError as err:
-        if args.debug:
+        if debug:
             raise
         print(f"satdyn: error: {err}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        if debug:
+            raise
+        print("satdyn: error: interrupted", file=sys.stderr)
+        return 130
+    except Exception as err:  # the last line of defence: no traceback for any input
+        if debug:
+            raise
+        print(f"satdyn: error: {_failure(err)}", file=sys.stderr)
+        return 1
+
+
+def _failure(err: BaseException) -> str:
+    """One line for a failure that is not satdyn's own error."""
+    text = (str(err).strip().splitlines() or [""])[0][:300]
+    kind = type(err).__name__
+    if isinstance(err, MemoryError):
+        return "out of memory (the model is too large for this machine; see the limits in docs/security.md)"
+    if isinstance(err, RecursionError):
+        return "the input nests too deeply to be processed"
+    return (f"the computation failed ({kind}: {text}); the description is probably outside satdyn's numeric "
+            "domain (finite numbers up to 1e12, well-conditioned inertias: see docs/security.md); "
+            "--debug shows the traceback")
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+
+
+def escape_control(text: str, keep: str = "\n\t") -> str:
+    r"""``text`` with its control characters (but those in ``keep``) written as ``\xNN``.
+
+    Examples
+    --------
+    >>> escape_control("Panel\x1b[2J\n")
+    'Panel\\x1b[2J\n'
+    """
+    return _CONTROL.sub(lambda m: m.group() if m.group() in keep else f"\\x{ord(m.group()):02x}", text)
+
+
+class _Escaping:
+    """A text stream whose writes have their control characters escaped."""
+
+    def __init__(self, stream, keep: str = "\n\t"):
+        self._stream = stream
+        self._keep = keep
+
+    def write(self, text: str) -> int:
+        return self._stream.write(escape_control(text, self._keep))
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
 
 
 def _load(args):
@@ -240,7 +362,8 @@ def _load(args):
     with_messages = getattr(loading, "load_with_messages", None)
     try:
         if with_messages is not None:
-            result = with_messages(args.file, globals=globals_ or None)
+            result = with_messages(args.file, globals=globals_ or None,
+                                   subfile_root=getattr(args, "subfile_root", None))
             return result.spacecraft, list(result.messages)
         return (loading.load(args.file, globals=globals_) if globals_ else loading.load(args.file)), []
     except TypeError as err:
@@ -251,21 +374,21 @@ def _load(args):
 
 
 class _UsageError(Exception):
-    """A problem with the command line itself that the argument parser cannot see (exit 1)."""
+    """A problem with the command line itself that the argument parser cannot see (exit 2, as argparse's)."""
 
 
 def _run(args) -> int:
     if args.command == "demo":
         return _demo(args)
+    if args.command == "examples":
+        return _copy_examples(args)
     if args.command == "sample":
         from .cli_sample import run_sample
 
         return run_sample(args)
-    try:
-        spacecraft, messages = _load(args)
-    except _UsageError as err:
-        print(f"satdyn: error: {err}", file=sys.stderr)
-        return 1
+    if args.command in ("export", "plot"):
+        _output_folder(args.output)
+    spacecraft, messages = _load(args)  # a _UsageError (--set on a YAML file) exits 2 in main
     # what the SDT data files print (disp, fprintf), as MATLAB shows it; never into the JSON
     for line in messages:
         print(line, file=sys.stderr if getattr(args, "json", False) else sys.stdout)
@@ -308,7 +431,7 @@ def _export_lft(args, spacecraft) -> Path:
     if not spacecraft.uncertain:
         raise ValueError(f"{args.file}: --lft needs uncertain parameters; the description has none")
     if args.minreal:
-        raise ValueError("--lft writes the full realisation: --minreal does not apply")
+        raise _UsageError("--lft writes the full realisation: --minreal does not apply")
     from .uncertain import uncertain_model
     from .uncertain.export import write_lft
 
@@ -324,21 +447,24 @@ def _unit(signal: str, integrations: int = 0) -> str:
     return "N" if signal.startswith("force") else "N m"
 
 
-def _resolve(items, model, sys_, which: str) -> list[int]:
-    """CLI channels (1-based numbers, labels, signal names) -> 0-based indices of ``sys_``."""
+def _resolve(items, model, sys_, which: str, option: str) -> list[int]:
+    """CLI channels (1-based numbers, labels, signal names) -> 0-based indices of ``sys_``.
+
+    ``option`` is the command-line option that gave them (``--inputs``, ``--channels``), for the message.
+    """
     names = list(sys_.input_labels if which == "inputs" else sys_.output_labels)
     out = []
     for item in items:
         if isinstance(item, int):
             if not 1 <= item <= len(names):
-                raise _UsageError(f"--{which}: channel {item} out of range 1..{len(names)} (see 'satdyn model')")
+                raise _UsageError(f"{option}: channel {item} out of range 1..{len(names)} (see 'satdyn model')")
             out.append(item - 1)
         elif item in model.channels:
             out.append(model.channels.index(item))
         elif item in names:
             out.append(names.index(item))
         else:
-            raise _UsageError(f"--{which}: unknown channel {item!r}; the channels are "
+            raise _UsageError(f"{option}: unknown channel {item!r}; the channels are "
                               + ", ".join(f"{k + 1} {c!r}" for k, c in enumerate(model.channels)))
     return out
 
@@ -348,12 +474,11 @@ def _sigma_structured(args, model, plt) -> int:
     from . import analysis
 
     if args.inputs or args.outputs or args.channels:
-        print("satdyn: error: --inputs/--outputs/--channels need the dense model, which is too large here; "
-              "plot every channel or use the Python API (Model.frequency_response)", file=sys.stderr)
-        return 1
+        raise _UsageError("--inputs/--outputs/--channels need the dense model, which is too large here; "
+                          "plot every channel or use the Python API (Model.frequency_response)")
     data = model.frequency_response_data(model.default_omega(), args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {model.structure.n_states:,} states)"
-    fig = analysis.sigma_plot(data, title=args.title or f"Singular values: {source}")
+    fig = analysis.sigma_plot(data, title=_title(args, f"Singular values: {source}"))
     fig.savefig(args.output, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {args.output}")
@@ -366,18 +491,19 @@ def _sigma_samples(args, model, plt) -> int:
     from .uncertain import uncertain_model
     from .uncertain.analysis import sigma_envelope
 
-    problem = ("--samples draws singular values: use it with --sigma" if args.kind != "sigma" else
-               f"--samples needs uncertain parameters; {args.file} has none" if not model.spacecraft.uncertain
-               else "--samples must be a positive number" if args.samples < 1 else
-               "--samples plots every channel: --inputs/--outputs/--channels do not apply"
-               if args.inputs or args.outputs or args.channels else None)
-    if problem:
-        print(f"satdyn: error: {problem}", file=sys.stderr)
+    usage = ("--samples draws singular values: use it with --sigma" if args.kind != "sigma" else
+             "--samples must be a positive number" if args.samples < 1 else
+             "--samples plots every channel: --inputs/--outputs/--channels do not apply"
+             if args.inputs or args.outputs or args.channels else None)
+    if usage:
+        raise _UsageError(usage)
+    if not model.spacecraft.uncertain:
+        print(f"satdyn: error: --samples needs uncertain parameters; {args.file} has none", file=sys.stderr)
         return 1
     um = uncertain_model(model.spacecraft, at=_point(args.at))
     env = sigma_envelope(um, n=args.samples, seed=args.seed, omega=model.default_omega(1500), model=args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {args.samples} samples)"
-    fig = analysis.sigma_envelope_plot(env, which="all", title=args.title or f"Singular values: {source}")
+    fig = analysis.sigma_envelope_plot(env, which="all", title=_title(args, f"Singular values: {source}"))
     fig.savefig(args.output, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"wrote {args.output}")
@@ -403,20 +529,14 @@ def _plot(args, model) -> int:
         else model.direct_model(minimal=args.minreal)
     everything = list(range(1, len(model.channels) + 1))
     time_plot = args.kind in ("impulse", "step")
-    try:
-        chosen_in = args.inputs or args.channels or ([1] if time_plot else everything)
-        chosen_out = args.outputs or args.channels or everything
-        ins = _resolve(chosen_in, model, sys_, "inputs")
-        outs = _resolve(chosen_out, model, sys_, "outputs")
-    except _UsageError as err:
-        print(f"satdyn: error: {err}", file=sys.stderr)
-        return 1
+    chosen_in = args.inputs or args.channels or ([1] if time_plot else everything)
+    chosen_out = args.outputs or args.channels or everything
+    ins = _resolve(chosen_in, model, sys_, "inputs", "--inputs" if args.inputs else "--channels")
+    outs = _resolve(chosen_out, model, sys_, "outputs", "--outputs" if args.outputs else "--channels")
     integrations = (args.integrate if args.integrate is not None else (2 if args.model == "inverse" else 0)) \
         if time_plot else 0
     if integrations and args.model == "direct":
-        print("satdyn: error: --integrate applies to the outputs of the inverse model (accelerations)",
-              file=sys.stderr)
-        return 1
+        raise _UsageError("--integrate applies to the outputs of the inverse model (accelerations)")
     in_names, out_names = list(sys_.input_labels), list(sys_.output_labels)
     sub = sys_[outs, ins]
     for _ in range(integrations):
@@ -428,17 +548,17 @@ def _plot(args, model) -> int:
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         if args.kind == "sigma":
-            fig = analysis.sigma_plot(sub, title=args.title or f"Singular values: {source}")
+            fig = analysis.sigma_plot(sub, title=_title(args, f"Singular values: {source}"))
         elif args.kind == "bode":
             pairs = "diagonal" if len(ins) == len(outs) and (args.inputs is None and args.outputs is None) else "all"
             fig = analysis.bode_plot(sub, pairs=pairs, input_labels=in_labels, output_labels=out_labels,
-                                     title=args.title or f"Bode diagram: {source}")
+                                     title=_title(args, f"Bode diagram: {source}"))
         else:
             unit_in = "impulse" if args.kind == "impulse" else "step"
             plot = analysis.impulse_plot if args.kind == "impulse" else analysis.step_plot
-            title = args.title or (f"{unit_in.capitalize()} response: {source}"
-                                   + (", outputs integrated twice" if integrations == 2 else
-                                      ", outputs integrated once" if integrations == 1 else ""))
+            title = _title(args, f"{unit_in.capitalize()} response: {source}"
+                           + (", outputs integrated twice" if integrations == 2 else
+                              ", outputs integrated once" if integrations == 1 else ""))
             amount = [(f"1 {_unit(in_names[i])} s impulse" if args.kind == "impulse" else
                        f"1 {_unit(in_names[i])} step") + f" on {model.channels[i]}" for i in ins] \
                 if args.model == "inverse" else [f"unit {unit_in} on {lab}" for lab in in_labels]
@@ -457,6 +577,25 @@ def _plot(args, model) -> int:
     return 0
 
 
+def _copy_examples(args) -> int:
+    """``satdyn examples DIR``: the example files as plain files (never links) in DIR."""
+    import shutil
+
+    from . import EXAMPLES
+
+    target = Path(args.output)
+    sources = sorted(p for p in EXAMPLES.iterdir() if p.suffix in (".m", ".yaml") and p.is_file())
+    existing = [p.name for p in sources if (target / p.name).exists()]
+    if existing and not args.force:
+        raise _UsageError(f"{target} already has {', '.join(existing[:3])}{' ...' if len(existing) > 3 else ''}: "
+                          "give another folder, or --force to replace them")
+    target.mkdir(parents=True, exist_ok=True)
+    for p in sources:
+        shutil.copyfile(p, target / p.name)  # the content, whatever links lead to it
+    print(f"copied {len(sources)} example files to {target} (run e.g. 'satdyn model {target / 'Spacecraft2.yaml'}')")
+    return 0
+
+
 def _demo(args) -> int:
     import matplotlib
 
@@ -466,9 +605,7 @@ def _demo(args) -> int:
     names = args.only or SESSIONS
     unknown = [n for n in names if n not in SESSIONS]
     if unknown:
-        print(f"satdyn: error: unknown session {unknown[0]!r}; the sessions are {', '.join(SESSIONS)}",
-              file=sys.stderr)
-        return 1
+        raise _UsageError(f"--only: unknown session {unknown[0]!r}; the sessions are {', '.join(SESSIONS)}")
     status, figures, skipped = 0, [], []
     for name in names:
         try:
@@ -526,6 +663,41 @@ def _uncertain_lines(spacecraft) -> list[str]:
     return out
 
 
+#: ``satdyn model`` lists at most this many cantilevered modes of each flexible appendage.
+SUMMARY_MAX_BODY_MODES = 30
+
+
+def _flexible_bodies(appendages, prefix=""):
+    for i, a in enumerate(appendages):
+        path = f"{prefix}appendages[{i}]"
+        if a.body.type == "flexible":
+            yield a.name, path, a.body
+        if getattr(a.body, "appendages", None):  # assemblies, and flexible bodies carrying bodies at ports
+            yield from _flexible_bodies(a.body.appendages, f"{path}.body.")
+
+
+def _flexible_lines(spacecraft) -> list[str]:
+    """The cantilevered modes of each flexible appendage with their effective masses (% of D_P)."""
+    out = []
+    for name, path, body in _flexible_bodies(spacecraft.appendages):
+        lp = body.participation_at_anchor()
+        diag = np.diag(body.rigid_mass_at_anchor())
+        frac = 100 * lp**2 / np.where(diag > 0, diag, np.inf)
+        hz = np.asarray(body.modes.frequencies) / (2 * np.pi)
+        out.append(f"{name} ({path}): {len(hz)} cantilevered modes at P; effective masses in % of the rigid "
+                   "mass at P (appendage frame)")
+        out.append("  mode   freq (Hz)   damping      T1      T2      T3      R1      R2      R3")
+        shown = min(len(hz), SUMMARY_MAX_BODY_MODES)
+        for k in range(shown):
+            out.append(f"  {k + 1:4d}  {hz[k]:10.4g}  {body.modes.damping[k]:8.3g}  "
+                       + "  ".join(f"{v:6.2f}" for v in frac[k]))
+        if shown < len(hz):
+            out.append(f"  ... {len(hz) - shown} more modes")
+        out.append(f"  {'sum':>4}" + " " * 24 + "  ".join(f"{v:6.2f}" for v in frac.sum(axis=0)))
+        out.append("")
+    return out
+
+
 def render_summary(model, source: str, minimal: bool = False) -> str:
     """The text of ``satdyn model``."""
     from .analysis.modes import ModesTable, modes_table
@@ -552,6 +724,7 @@ def render_summary(model, source: str, minimal: bool = False) -> str:
         out.append(f"  {s.n_internal} internal channels (modes of the bodies with ports, residual flexibility) "
                    "are states, condensed exactly (docs/flexible-trees.md)")
         out.append("")
+    out += _flexible_lines(model.spacecraft)
     kind = "minimal realisation" if minimal else "realisation"
     composition = (f"{len(s.omega)} cantilevered modes, {len(s.gyro_momentum)} spinning tops")
     if not dense:

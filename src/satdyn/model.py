@@ -11,16 +11,26 @@ from __future__ import annotations
 
 from functools import cached_property
 from pathlib import Path
-from typing import Sequence, Union
+from typing import TYPE_CHECKING, Sequence, Union
 
-import control
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
+from .core import realization
+from .core.frequency import singular_values
 from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
 from .core.realization import mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
+from .description.schema import MAX_MAGNITUDE
 from .errors import ModelError
+from .threads import blas_kernel
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control (and the SciPy and matplotlib it imports) when a StateSpace is first made
+    from ._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["Model", "build_model", "Point", "RIGID_LABELS", "MAX_DENSE_STATES"]
 
@@ -36,6 +46,7 @@ _ACCEL = ("accel_x", "accel_y", "accel_z", "ang_accel_x", "ang_accel_y", "ang_ac
 _FORCE = ("force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z")
 
 
+@blas_kernel
 def build_model(spacecraft, at: Point = "G") -> Model:
     """Build the linear dynamics model of a spacecraft.
 
@@ -167,6 +178,7 @@ class Model:
         return tuple(names)
 
     # ---------------------------------------------------------- models
+    @blas_kernel
     def direct_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
         """The direct dynamics model: accelerations at the reference point -> forces.
 
@@ -184,11 +196,12 @@ class Model:
             no limit). Large models answer :meth:`frequency_response` without one.
         """
         self._check_dense(max_states)
-        sys = control.ss(*direct_matrices(self.structure), inputs=list(self.acceleration_names),
+        sys = control.ss(*self._dense_matrices("direct"), inputs=list(self.acceleration_names),
                          outputs=list(self.force_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_direct")
         return _minimal(sys) if minimal else sys
 
+    @blas_kernel
     def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES, *,
                       points: Sequence = (), attitude: bool = False) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.
@@ -216,10 +229,24 @@ class Model:
                 labels, sys = sys.output_labels_sdt, _minimal(sys)
                 sys.output_labels_sdt = labels
             return sys
-        sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
+        sys = control.ss(*self._dense_matrices("inverse"), inputs=list(self.force_names),
                          outputs=list(self.acceleration_names), states=list(self.state_names) or None,
                          name=f"{identifier(self.name)}_inverse")
         return _minimal(sys) if minimal else sys
+
+    @cached_property
+    def _io(self) -> tuple[np.ndarray, np.ndarray]:
+        """The direct model's (B, C), shared by the dense direct and inverse models (states x channels)."""
+        return realization.io_matrices(self.structure)
+
+    def _dense_matrices(self, model: str) -> tuple[np.ndarray, ...]:
+        """(A, B, C, D) of the direct or inverse model; without ports, B and C are built once for both."""
+        sm = self.structure
+        if has_ports(self.tree):
+            return direct_matrices(sm) if model == "direct" else inverse_matrices(sm)
+        if model == "direct":
+            return (realization.state_matrix(sm), *self._io, sm.feedthrough)
+        return realization.inverse_matrices(sm, self._io)
 
     def _check_dense(self, max_states: int | None) -> None:
         nx = self.structure.n_states
@@ -313,9 +340,15 @@ class Model:
                     f"unknown reference point {key!r}: expected G, O, B, an appendage name"
                     + (f" ({names})" if names else "") + " or coordinates x,y,z")
                 raise ModelError(detail) from None
-        p = np.asarray(at, dtype=float)
+        try:
+            p = np.asarray(at, dtype=float)
+        except (TypeError, ValueError):
+            raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}") from None
         if p.shape not in ((3,), (3, 1)) or not np.all(np.isfinite(p)):
             raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}")
+        if np.abs(p).max() > MAX_MAGNITUDE:
+            raise ModelError(f"a reference point is outside the numeric domain (coordinates up to "
+                             f"{MAX_MAGNITUDE:g} m); got [{', '.join(f'{v:.6g}' for v in p.ravel())}]")
         return p.reshape(3)
 
     def at(self, at: Point) -> Model:
@@ -348,6 +381,7 @@ def channel_labels(topology) -> tuple[str, ...]:
     return tuple(f"{label} {topology.hub_name}" for label in RIGID_LABELS) + topology.joint_labels
 
 
+@blas_kernel
 def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
     omega = np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.ndim != 1:
@@ -359,11 +393,12 @@ def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
     raise ValueError(f"model must be 'inverse' or 'direct'; got {model!r}")
 
 
+@blas_kernel
 def _singular_values(structure: StructuredModel, omega, model: str) -> np.ndarray:
     """Singular values (..., F, n), largest first; the inverse model's are 1/sigma of the direct one's."""
     if model == "inverse":
-        return 1.0 / np.linalg.svd(_response(structure, omega, "direct"), compute_uv=False)[..., ::-1]
-    return np.linalg.svd(_response(structure, omega, model), compute_uv=False)
+        return 1.0 / singular_values(_response(structure, omega, "direct"))[..., ::-1]
+    return singular_values(_response(structure, omega, model))
 
 
 def _unique_ids(ids: list[str]) -> tuple[str, ...]:

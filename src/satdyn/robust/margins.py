@@ -492,7 +492,7 @@ def _crossing_pole(data: _Data, values: dict, w_c: float) -> complex:
         if isinstance(v, control.StateSpace):
             sys = sys.substitute_system(k, v)
     try:
-        closed = sys.close(statics)
+        closed = sys.close(statics, check=False)
         poles = closed.poles()
     except ModelError:   # complex coefficients: the eigenvalues of the state matrix still tell
         f = sys._closed(sys._deltas(statics, check=False))

@@ -20,6 +20,7 @@ from ..core.lft import INTEGRATOR, Lft, constant
 from ..core.lft_assembly import SymbolicData, direct_lft, lft_tree, mass_properties_lft
 from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
+from ..errors import ModelError
 from .system import UncertainMatrix, UncertainSystem
 
 __all__ = ["UncertainSystem", "UncertainMatrix", "uncertain_system", "uncertain_mass_properties"]

@@ -22,14 +22,21 @@ python-control closes around them with :func:`feedback`.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from ..core import lft as core
 from ..core.lft import INTEGRATOR, Lft, constant
 from ..errors import ModelError
 from .elements import ULtiDyn, kind_of
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control when a StateSpace is first made
+    from .._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["UncertainSystem", "UncertainMatrix", "feedback", "series", "parallel", "append", "interconnect",
            "as_uncertain"]
@@ -97,8 +104,16 @@ class _Uncertain:
 
     # ------------------------------------------------------------------ values
 
-    def _deltas(self, values=None, normalised=None, *, check: bool = True) -> dict[str, object]:
-        """Normalised values of the blocks (missing ones nominal: 0)."""
+    def _deltas(self, values=None, normalised=None, *, check: bool | None = None) -> dict[str, object]:
+        """Normalised values of the blocks (missing ones nominal: 0).
+
+        ``check=True`` refuses a value outside its element's range (or NaN),
+        ``check=False`` none. ``None`` refuses them for the parameters of a
+        description (those of :func:`~satdyn.uncertain.uncertain_model`, which
+        set fields of it): the description is checked physical inside the box
+        only. Elements made by :func:`ureal` & co. are not refused then, as
+        MATLAB's ``usubs``.
+        """
         if values is not None and normalised is not None:
             raise ValueError("give values or normalised values, not both")
         given = normalised if normalised is not None else values
@@ -135,8 +150,14 @@ class _Uncertain:
                 d = d if normalised is not None else complex(p.normalise(x)) if kind_of(p) == "complex" \
                     else float(p.normalise(x))
                 size = abs(d)
-            if check and size > 1 + 1e-9:
-                raise ModelError(f"{p.name}: outside its range ({p.describe()}); got {_show(x)}")
+            if not size <= 1 + 1e-9:  # NaN included
+                if check is None and getattr(p, "paths", ()):
+                    value = x if normalised is None else p.low + (p.high - p.low) * (d + 1) / 2
+                    raise ModelError(f"{p.name} = {float(value):.6g} is outside its range [{p.low:.6g}, "
+                                     f"{p.high:.6g}]: the description is checked physical inside the box only "
+                                     "(widen the range there)")
+                if check:
+                    raise ModelError(f"{p.name}: outside its range ({p.describe()}); got {_show(x)}")
             out[p.name] = d
         return out
 
@@ -275,11 +296,11 @@ class UncertainMatrix(_Uncertain):
 
     def evaluate(self, values=None, *, normalised=None) -> np.ndarray:
         """The matrix at values of the elements (a mapping or an array; missing ones nominal)."""
-        return self._closed(self._deltas(values, normalised, check=False)).d
+        return self._closed(self._deltas(values, normalised)).d
 
     def substitute(self, values=None, *, normalised=None) -> UncertainMatrix:
         """The matrix with some elements fixed, the others still uncertain (MATLAB's ``usubs``)."""
-        deltas = self._deltas(values, normalised, check=False)
+        deltas = self._deltas(values, normalised)
         given = set(values or normalised or {})
         return _make(self._closed({k: v for k, v in deltas.items() if k in given}),
                      tuple(p for p in self.parameters if p.name not in given))
@@ -333,11 +354,14 @@ class UncertainSystem(_Uncertain):
         return control.ss(*(np.real(x) for x in (a, b, c, d)), inputs=list(self.inputs),
                           outputs=list(self.outputs), name=self.name or None)
 
-    def close(self, values=None, *, normalised=None, check: bool = False) -> control.StateSpace:
+    def close(self, values=None, *, normalised=None, check: bool | None = None) -> control.StateSpace:
         """The model at values of the elements (a mapping name -> value or an array; missing ones nominal).
 
-        ``normalised`` gives the normalised values d instead. ``check`` refuses
-        values outside the elements' ranges.
+        ``normalised`` gives the normalised values d instead. ``check=True``
+        refuses values outside the elements' ranges, ``check=False`` none; by
+        default (``None``) only the parameters of a description
+        (:func:`~satdyn.uncertain.uncertain_model`) are refused outside their
+        range, since its physical checks hold inside the box only.
         """
         return self._state_space(self._closed(self._deltas(values, normalised, check=check)))
 
@@ -347,7 +371,7 @@ class UncertainSystem(_Uncertain):
 
     def substitute(self, values=None, *, normalised=None) -> UncertainSystem:
         """The system with some elements fixed, the others still uncertain (MATLAB's ``usubs``)."""
-        deltas = self._deltas(values, normalised, check=False)
+        deltas = self._deltas(values, normalised)
         given = set(values or normalised or {})
         return UncertainSystem(self._closed({k: v for k, v in deltas.items() if k in given}),
                                tuple(p for p in self.parameters if p.name not in given), self.inputs,

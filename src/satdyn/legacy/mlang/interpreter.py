@@ -28,15 +28,19 @@ from .builtins import BUILTINS, REFUSED, Builtin
 from .globals import Globals
 from .limits import Budget, EvalError, Limits
 from .parser import parse
-from .printing import Output, disp_text, sprintf
+from .printing import Output, disp_text, display_text, sprintf
 from .values import (
-    EMPTY, Cell, Char, Struct, UMat, Value, as_text, describe, shape_of, to_numeric, type_name,
+    EMPTY, Cell, Char, Struct, UMat, Value, as_text, describe, numel, shape_of, to_numeric, type_name,
 )
 from .workspace import Position, Workspace
 
 __all__ = ["Position", "Workspace", "Interpreter", "run_source", "run_file", "read_source"]
 
 _MAX_RECORDED = 1000  # a cell assignment to more elements records the whole cell
+#: Commands a data file may use with command syntax (``clear all``, ``close all``, ``clc``).
+_COMMANDS = frozenset({"clear", "clc", "close"})
+#: ``clear`` forms that reach beyond the file's own variables.
+_CLEAR_REFUSED = frozenset({"global", "functions", "classes", "java", "import", "mex"})
 
 
 def _suggest(name: str, candidates, prefixes: bool = False) -> str:
@@ -98,6 +102,9 @@ class Interpreter:
             "warning": Builtin("warning", self._warning, 1, 256, 0),
             "error": Builtin("error", self._error, 1, 256, 0),
             "exist": Builtin("exist", self._exist, 1, 2, 1),
+            "clear": Builtin("clear", self._clear, 0, 256, 0),
+            "clc": Builtin("clc", lambda args, nargout, budget: [EMPTY], 0, 0, 0),  # the screen: nothing to do
+            "close": Builtin("close", lambda args, nargout, budget: [EMPTY], 0, 256, 0),  # no figures
         }
         self._ends: list[tuple[tuple[int, int], int, int]] = []
         self._eval = {
@@ -159,6 +166,10 @@ class Interpreter:
             for target, value in zip(stmt.targets, values):
                 if target.name != "~":
                     self.assign(target, value)
+            if stmt.echo:  # no ';': MATLAB shows each variable assigned, whole
+                for target in stmt.targets:
+                    if target.name != "~":
+                        self.output.write(display_text(target.name, self.variables[target.name], self.budget))
         elif isinstance(stmt, ast.ExprStmt):
             expr = stmt.expr
             call = None
@@ -176,9 +187,15 @@ class Interpreter:
                 value = values[0]
             else:
                 value = self.eval(expr)
-            if not (isinstance(expr, ast.Name) and expr.name in self.variables):
+            name = expr.name if isinstance(expr, ast.Name) and expr.name in self.variables else "ans"
+            if name == "ans":
                 self.variables["ans"] = value
                 self.workspace.record(("ans",), Position(self.source, stmt.line, stmt.column))
+            if stmt.echo:
+                self.output.write(display_text(name, value, self.budget))
+        elif isinstance(stmt, ast.Command) and stmt.name in _COMMANDS:
+            self.budget.operation()
+            self._call(stmt.name, stmt, (), 0, words=stmt.words.split())
         elif isinstance(stmt, ast.Command):
             reason = REFUSED.get(stmt.name, "is not supported")
             raise self.error(
@@ -339,7 +356,7 @@ class Interpreter:
         values = to_numeric(rhs, "assignment")
         if isinstance(rhs, np.ndarray) and rhs.shape == (0, 0):
             base = EMPTY if current is None else to_numeric(current, "assignment")
-            count = indexing.read(base, args).size if base.size else 0
+            count = indexing.read(base, args, self.budget).size if base.size else 0
             if count:
                 raise EvalError(f"deleting elements ({label}(...) = []) is not supported",
                                 "deletion")
@@ -440,7 +457,7 @@ class Interpreter:
                     f"brace indexing '{{}}' needs a cell array; {_label(target)} is a "
                     f"{type_name(value)}", "brace index",
                 )
-            selected = indexing.read(value.items, args)
+            selected = indexing.read(value.items, args, self.budget)
             if selected.size != 1:
                 raise EvalError(
                     f"{_label(node)} must select exactly one cell; it selects {selected.size} "
@@ -449,14 +466,14 @@ class Interpreter:
             item = selected.flat[0]
             return EMPTY if item is None else item
         if isinstance(value, np.ndarray):
-            return indexing.read(value, args)
+            return indexing.read(value, args, self.budget)
         if isinstance(value, Char):
-            return Char(indexing.read(value.codes, args))
+            return Char(indexing.read(value.codes, args, self.budget))
         if isinstance(value, Cell):
-            return Cell(indexing.read(value.items, args))
+            return Cell(indexing.read(value.items, args, self.budget))
         if isinstance(value, UMat):
-            return uncertain.read(value, args)
-        indexing.read(np.zeros((1, 1)), args)  # checks the index is 1
+            return uncertain.read(value, args, self.budget)
+        indexing.read(np.zeros((1, 1)), args, self.budget)  # checks the index is 1
         return value
 
     def _field(self, node: ast.Field) -> Value:
@@ -481,7 +498,7 @@ class Interpreter:
             return self._call(expr.name, expr, (), nargout)
         raise self.error(f"only a function call can give {nargout} outputs", expr)
 
-    def _call(self, name, node, arg_nodes, nargout, brace=False) -> list[Value]:
+    def _call(self, name, node, arg_nodes, nargout, brace=False, words=None) -> list[Value]:
         if name in REFUSED:
             raise self.error(f"'{name}' {REFUSED[name]}", node, name)
         fn = self._functions.get(name) or BUILTINS.get(name)
@@ -491,7 +508,8 @@ class Interpreter:
         if brace:
             raise self.error(f"'{name}' is a function: it cannot be indexed with '{{}}'", node,
                              name)
-        args = [self.eval(a) for a in arg_nodes]
+        # command syntax (clear a b): the words are char arguments
+        args = [Char.from_text(w) for w in words] if words is not None else [self.eval(a) for a in arg_nodes]
         if not fn.min_args <= len(args) <= fn.max_args:
             expected = (f"{fn.min_args}" if fn.min_args == fn.max_args
                         else f"{fn.min_args} to {fn.max_args}")
@@ -504,12 +522,36 @@ class Interpreter:
                 raise self.error(f"{name}() gives no output value", node, name)
             raise self.error(f"{name}() gives at most {fn.max_out} output(s); {nargout} asked",
                              node, name)
+        # every builtin reads its arguments at least once: charged before it runs, a cell's
+        # and a text's elements at the cost of the Python steps that visit them one by one
+        self.budget.charge(sum(numel(a) * _VISIT_COST.get(type(a), 1) for a in args), f"{name}()")
         try:
             return fn.fn(args, nargout, self.budget)
         except EvalError as err:
             raise self.error(err.message, node, err.construct or name) from None
+        except (ArithmeticError, ValueError, np.linalg.LinAlgError) as err:
+            # numpy's own refusal of arguments outside what it can compute (an overflowing
+            # size, an SVD of NaN): the builtin's error, as MATLAB would give one
+            raise self.error(f"{name}(): cannot compute this for these arguments "
+                             f"({_first_line(err)})", node, name) from None
 
     # -- functions that print or look at the workspace ---------------------------------------
+    def _clear(self, args, nargout, budget):
+        """``clear``, ``clear all``, ``clear variables``, ``clear a b``: remove variables from this file's
+        workspace (a global stays global: what the caller gave is kept, as for a script that ``clear``-s
+        its own variables)."""
+        names = [as_text(a, "clear() argument") for a in args]
+        if any(n.startswith("-") or n in _CLEAR_REFUSED for n in names):
+            bad = next(n for n in names if n.startswith("-") or n in _CLEAR_REFUSED)
+            raise EvalError(f"'clear {bad}' is not supported in a data file (clear, clear all, "
+                            "clear variables or clear NAME ...)", "clear")
+        if not names or names[0] in ("all", "variables"):
+            names = list(self.variables)
+        for name in names:
+            self.workspace.forget(name)
+            self.global_names.discard(name)
+        return [EMPTY]
+
     def _disp(self, args, nargout, budget):
         self.output.write(disp_text(args[0], budget))
         return [EMPTY]
@@ -669,3 +711,14 @@ def run_file(path: str | Path, limits: Limits | None = None,
     limits = limits or (budget.limits if budget else Limits())
     return run_source(read_source(path, limits), str(path), limits, budget, globals=globals,
                       output=output)
+
+
+#: Work charged per element of a builtin's argument: numpy arrays 1, the elements that
+#: builtins visit in Python (cells, the characters of a text) about as much as that many
+#: numpy element operations.
+_VISIT_COST = {Cell: 100, Char: 10}
+
+
+def _first_line(err: Exception) -> str:
+    text = str(err).strip().splitlines()
+    return (text[0] if text else type(err).__name__)[:200]
