@@ -279,7 +279,31 @@ class _Reader:
                 "spin_rate": f.number("omega", ("body", "spin_rate")),
                 "spin_inertia": f.number("Izz", ("body", "spin_inertia")),
                 "radial_inertia": f.number("Ixx", ("body", "radial_inertia"))}
+        self._axisymmetric(f, body["radial_inertia"])
         return None if any(v is None for v in body.values()) else body
+
+    @staticmethod
+    def _axisymmetric(f: _Fields, radial: float | dict | None) -> None:
+        """Refuse the inertia terms a spinning top cannot carry, rather than drop them.
+
+        The spinning top of SDT is axisymmetric about its z axis: ``Ixx`` is its radial
+        inertia, so an ``Iyy`` other than ``Ixx`` or a product of inertia would be lost.
+        """
+        def plain(name: str) -> float | None:
+            v = f.fields[name]
+            return float(v.flat[0]) if isinstance(v, np.ndarray) and v.size == 1 else None
+
+        if f.has("Iyy"):
+            iyy = plain("Iyy")
+            if (iyy is None) != (not isinstance(radial, float)) or (
+                    iyy is not None and not np.isclose(iyy, radial, rtol=1e-9, atol=0.0)):
+                shown = f"Ixx = {radial:.6g}" if isinstance(radial, float) else "Ixx"
+                f.problem("Iyy", f"must equal {shown}: a spinning top is axisymmetric about "
+                          "its spin axis z (Ixx is its radial inertia)", _shown(f.fields["Iyy"]))
+        for name in ("Ixy", "Ixz", "Iyz"):
+            if f.has(name) and plain(name) != 0.0:
+                f.problem(name, "must be 0: a spinning top is axisymmetric about its spin "
+                          "axis z and has no product of inertia", _shown(f.fields[name]))
 
     def assembly(self, f: _Fields, desc: tuple) -> tuple[dict | None, str | None]:
         scope = f.scope
