@@ -28,6 +28,7 @@ from .core.assembly import mass_properties, structured_model, subtree_moments
 from .core.checks import inertia_problems, residual_mass_problems
 from .core.ports import direct_matrices, has_ports, inverse_matrices, ported_model
 from .core.tree import FlatTree, LocalData, Topology, flatten, place
+from .description.schema import MAX_MAGNITUDE
 from .description.uncertain import parse_path
 from .errors import DescriptionError, ModelError, Problem
 from .threads import blas_kernel
@@ -92,8 +93,15 @@ def build_batch(spacecraft, parameters: Mapping[str, object] | None = None, *, j
         shape = np.broadcast_shapes(*shapes) if shapes else ()
     except ValueError:
         raise ValueError(f"parameter values do not broadcast to one batch shape: {shapes}") from None
+    problems = [Problem(path, f"must be finite numbers up to {MAX_MAGNITUDE:g} in magnitude "
+                        f"(the numeric domain of descriptions); got {_first_outside(v)}")
+                for path, v in values.items() if _first_outside(v) is not None]
+    if joint_angles is not None and _first_outside(joint_angles) is not None:
+        problems.append(Problem("joint_angles", f"must be finite numbers up to {MAX_MAGNITUDE:g} "
+                                f"in magnitude; got {_first_outside(joint_angles)}"))
+    if problems:
+        raise DescriptionError(problems)
     local = base.expanded(shape, _targets(values, joint_angles))
-    problems = []
     for path, v in values.items():
         try:
             _assign(topology, local, parse_path(path), v)
@@ -107,6 +115,16 @@ def build_batch(spacecraft, parameters: Mapping[str, object] | None = None, *, j
         _check(topology, local)  # joint angles and anchors cannot make a sample invalid
     tree = place(topology, local)
     return ModelBatch(spacecraft, tree, at)
+
+
+def _first_outside(v: np.ndarray) -> str | None:
+    """The first value outside the numeric domain, with its batch index, or None."""
+    bad = ~(np.abs(v) <= MAX_MAGNITUDE)  # NaN compares False
+    if not bad.any():
+        return None
+    index = np.unravel_index(int(np.argmax(bad)), v.shape)
+    where = f" at index {list(map(int, index))}" if v.ndim else ""
+    return f"{v[index]:.6g}{where} ({int(bad.sum())} value{'s' if bad.sum() > 1 else ''} in all)"
 
 
 def _targets(values: Mapping[str, np.ndarray], joint_angles) -> set[str]:
