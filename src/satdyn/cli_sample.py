@@ -33,7 +33,7 @@ def _count(text: str) -> int:
 
 def add_sample_parser(sub) -> argparse.ArgumentParser:
     """Add ``sample`` to the subcommands of the ``satdyn`` parser."""
-    from .uncertain.montecarlo import DEFAULT_CHUNK_SIZE, MAX_SAMPLES, MAX_WORKERS
+    from .uncertain.results import DEFAULT_CHUNK_SIZE, MAX_SAMPLES, MAX_WORKERS
 
     sample = sub.add_parser(
         "sample", help="Monte Carlo over the uncertain parameters: modes, peak gain, singular-value envelope",

@@ -42,7 +42,7 @@ from ..threads import blas_kernel
 from .analysis import oscillatory_modes
 from .model import UncertainModel, uncertain_model
 from .parameters import random_values
-from .results import DEFAULT_CHUNK_SIZE, FORMAT, MonteCarloResult
+from .results import DEFAULT_CHUNK_SIZE, FORMAT, MAX_SAMPLES, MAX_WORKERS, MonteCarloResult
 
 __all__ = ["MonteCarloResult", "monte_carlo", "chunk_plan", "block_size", "FORMAT",
            "DEFAULT_CHUNK_SIZE", "BLOCK_ELEMENTS", "MAX_SAMPLES", "MAX_WORKERS"]
@@ -254,11 +254,6 @@ class _Combiner:
     def samples_done(self) -> int:
         """Samples of the chunks folded (a prefix of the run)."""
         return min(self.next * self.chunk_size, self.n)
-
-#: Largest number of samples :func:`monte_carlo` draws unless asked for more.
-MAX_SAMPLES = 10_000_000
-#: Largest number of local worker processes, even when oversubscribing.
-MAX_WORKERS = 1024
 
 
 def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_size: int | None = None,

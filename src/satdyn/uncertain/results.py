@@ -16,6 +16,10 @@ __all__ = ["MonteCarloResult", "FORMAT", "DEFAULT_CHUNK_SIZE"]
 FORMAT = "satdyn-montecarlo-1"
 #: Samples per chunk (part of what makes the samples reproducible: see :mod:`.montecarlo`).
 DEFAULT_CHUNK_SIZE = 10_000
+#: Largest number of samples :func:`monte_carlo` draws unless asked for more.
+MAX_SAMPLES = 10_000_000
+#: Largest number of local worker processes, even when oversubscribing.
+MAX_WORKERS = 1024
 
 
 @dataclass(eq=False)
