@@ -23,7 +23,7 @@ from __future__ import annotations
 #: Section 3.7, FOUR_CMGs.m (satdyn.sessions.fourcmgs).
 FOUR_CMGS = [
     # "Angular configuration: 0 0" in the OCR text: the four angles of the nominal configuration
-    ("spacecraft, printed = load_four_cmgs(", "0 0 0 0"),
+    ("loaded = satdyn.load_with_messages(", "0 0 0 0"),
     ("Md, removed = minreal(model.direct_model())", "2"),
     ("M3x3, removed = minreal(", """
         6
@@ -37,7 +37,7 @@ FOUR_CMGS = [
         ~-5.33e-15 -4.85e+01 ~1.10e-16 4.85e+01
         ~-7.25e-17 8.40e+01 ~8.63e-19 8.40e+01
         ~-7.25e-17 -8.40e+01 ~8.63e-19 8.40e+01"""),
-    ("spacecraft_bis, printed = load_four_cmgs(", "10 20 -5 -25"),
+    ("loaded_bis = satdyn.load_with_messages(", "10 20 -5 -25"),
     ("print(modes_table(model_bis.inverse_model(minimal=True)))", """
         ~-1.24e-16 3.13e+01 ~3.95e-18 3.13e+01
         ~-1.24e-16 -3.13e+01 ~3.95e-18 3.13e+01
@@ -46,7 +46,7 @@ FOUR_CMGS = [
         ~8.29e-17 8.59e+01 ~-9.65e-19 8.59e+01
         ~8.29e-17 -8.59e+01 ~-9.65e-19 8.59e+01"""),
     # MATLAB misses 3 of the 6 cancelled integrators here and catches them after the loop closes
-    ("integrators = control.ss(", "3>6"),
+    ("I7 = np.eye(7)", "3>6"),
     ("K = np.diag(", "3>0"),
     ("print(modes_table(bf2))", """
         -3.00e+01 3.81e+01 6.18e-01 4.85e+01
