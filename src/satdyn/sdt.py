@@ -100,12 +100,10 @@ class _MatlabNames:
         return {p.name: p.spec for p in self.parameters}
 
 
-@dataclass(frozen=True, eq=False)
 class Umat(_MatlabNames, UncertainMatrix):
     """An uncertain matrix under MATLAB's names (``umat``): ``NominalValue``, ``Uncertainty``."""
 
 
-@dataclass(frozen=True, eq=False)
 class Uss(_MatlabNames, UncertainSystem):
     """An uncertain model under MATLAB's names (``uss``): ``NominalValue``, ``Uncertainty``."""
 
@@ -284,15 +282,16 @@ def _python(value):
 
 
 def _uncertain_main(result) -> SdtModel:
-    from dataclasses import fields
-
     from .uncertain import uncertain_model
 
     um = uncertain_model(result.spacecraft)
     props = um.mass_properties_lft()
 
     def recast(cls, x):
-        return cls(**{f.name: getattr(x, f.name) for f in fields(x)})
+        """The same uncertain object under MATLAB's names (its state shared, not copied)."""
+        named = cls.__new__(cls)
+        named.__dict__.update(vars(x))
+        return named
 
     return SdtModel(
         TotalMass=recast(Umat, props["total_mass"]),

@@ -58,7 +58,7 @@ def box_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple[
     ...     validate(data)
     ... except satdyn.DescriptionError as err:
     ...     print(err.problems[0].path, err.problems[0].message[:62])
-    hub.mass the uncertain range leaves the physical domain: at MB_m = -1
+    hub.mass the uncertain range leaves the physical domain: at MB_m = -100
     """
     problems: list[tuple[tuple, str, Any]] = []
     bodies: dict[tuple, list[tuple[tuple, UncertainReal]]] = {}

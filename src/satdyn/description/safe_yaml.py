@@ -191,7 +191,7 @@ def parse_yaml(text: str, source: str, limits: Limits | None = None):
     >>> try:
     ...     parse_yaml("mass: yes", "sat.yaml")
     ... except DescriptionError as err:
-    ...     print(err.problems[0].line, err.problems[0].message[:38])
+    ...     print(err.problems[0].line, err.problems[0].message[:41])
     1 invalid YAML: 'yes' is a YAML 1.1 boolean
     """
     limits = limits or Limits()
