@@ -3,7 +3,7 @@
 Each session is a list of ``(anchor, numbers)``: ``anchor`` is the start of
 the satdyn statement (``>>> ...``) whose output answers the guide's MATLAB
 statement, ``numbers`` the numbers the guide prints there, in order, as
-printed (the OCR text of the guide, /work/shared/seed: complex eigenvalues
+printed (in the SDT user guide v1.3; complex eigenvalues
 ``a ± bi`` are written ``a ±b``). A number is compared at its printed digits.
 Marks, each explained in docs/examples.md:
 
