@@ -237,7 +237,7 @@ def test_random_descriptions_are_valid_and_reference_is_physical(d, point):
     assert_allclose(m, m.T, rtol=0, atol=1e-12 * np.linalg.norm(m))
     assert np.linalg.eigvalsh(m).min() > 0
     scale_g = max(np.linalg.norm(g), 1.0)
-    assert_allclose(g, -g.T, rtol=0, atol=1e-9 * scale_g)  # the reference differentiates numerically
+    assert_allclose(g, -g.T, rtol=0, atol=1e-9 * scale_g)  # round-off of the RNEA derivatives
     assert_allclose(k, 0.0, atol=1e-10 * scale_g)
 
 
