@@ -92,7 +92,7 @@ def bench_sdt_baseline(sizes, n_modes=10):
 
         t_ours, (model, _, _) = best(ours, 5)
         ref = np.stack([np.asarray(inverse(1j * w)) for w in omega], axis=-1)
-        err = np.abs(model.frequency_response(omega) - ref).max() / np.abs(ref).max()
+        err = np.abs(model.evalfr(1j * omega) - ref).max() / np.abs(ref).max()
         rows.append({"appendages": n, "states": model.structure.n_states, "sdt_with_minreal_s": t_sdt,
                      "sdt_without_minreal_s": t_sdt_raw, "satdyn_dense_models_s": t_ours,
                      "ratio_vs_minreal": t_sdt / t_ours, "ratio_vs_no_minreal": t_sdt_raw / t_ours,
@@ -105,7 +105,7 @@ def bench_frequency(n=200, n_modes=10, n_freq=1000):
     sc = flexible_spacecraft(n, n_modes, seed=7)
     model = satdyn.build_model(sc)
     omega = np.logspace(-1, 2.5, n_freq)
-    t_ours, fast = best(lambda: model.frequency_response(omega), 3)
+    t_ours, fast = best(lambda: model.evalfr(1j * omega), 3)
     dense = model.inverse_model()
     t_dense, ref = best(lambda: np.asarray(control.frequency_response(dense, omega).complex), 1)
     err = np.abs(fast - ref).max() / np.abs(ref).max()

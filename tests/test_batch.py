@@ -93,7 +93,7 @@ def test_batch_equals_separate_builds(data, draw):
         assert_allclose(batch.total_cg[i], single.total_cg, atol=1e-12)
         assert_allclose(batch.mass_matrix[i], single.mass_matrix, atol=1e-10 * scale)
         assert_allclose(batch[i].direct_model().D, single.direct_model().D, atol=1e-10 * scale)
-        assert_allclose(batch.frequency_response(omega, "direct")[i], single.frequency_response(omega, "direct"),
+        assert_allclose(batch.evalfr(1j * omega, "direct")[i], single.frequency_response(omega, "direct").frdata,
                         atol=1e-9 * scale)
 
 
@@ -130,7 +130,7 @@ def test_structured_response_equals_the_dense_model(data, point):
         poles = np.linalg.eigvals(sys.A) if sys.nstates else np.zeros(0)
         keep = np.array([np.all(np.abs(poles - 1j * w) > 0.05 * w) for w in omega])
         dense = np.stack([np.asarray(sys(1j * w)) for w in omega[keep]], axis=-1)
-        fast = model.frequency_response(omega[keep], which)
+        fast = model.evalfr(1j * omega[keep], which)
         assert_allclose(fast, dense, rtol=1e-8, atol=1e-9 * np.abs(dense).max())
     sv = model.singular_values(omega)
     assert sv.shape == (len(model.channels), len(omega))
@@ -149,8 +149,12 @@ def test_frequency_response_matches_python_control(examples):
     model = satdyn.build_model(satdyn.load(examples / "Spacecraft5.yaml"))
     omega = np.logspace(-1, 2, 40)
     reference = control.frequency_response(model.inverse_model(), omega)
-    assert_allclose(model.frequency_response(omega), reference.complex, rtol=1e-7,
-                    atol=1e-9 * np.abs(reference.complex).max())
+    ours = model.frequency_response(omega)
+    assert isinstance(ours, control.FrequencyResponseData)   # one meaning, python-control's
+    assert_allclose(ours.frdata, reference.frdata, rtol=1e-7, atol=1e-9 * np.abs(reference.frdata).max())
+    assert_allclose(ours.omega, reference.omega)
+    assert ours.input_labels == reference.input_labels and ours.output_labels == reference.output_labels
+    assert_allclose(model.evalfr(1j * omega), reference.frdata, rtol=1e-7, atol=1e-9 * np.abs(reference.frdata).max())
 
 
 def test_frequency_response_data_feeds_the_plots(examples):
@@ -158,7 +162,7 @@ def test_frequency_response_data_feeds_the_plots(examples):
 
     model = satdyn.build_model(satdyn.load(examples / "Spacecraft1.yaml"))
     omega = np.logspace(-1, 2, 30)
-    data = model.frequency_response_data(omega)
+    data = model.frequency_response(omega)
     assert list(data.input_labels) == list(model.force_names)
     w, sv = sigma_response(data)
     _, dense = sigma_response(model.inverse_model(), omega)

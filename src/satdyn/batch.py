@@ -26,6 +26,7 @@ import numpy as np
 
 from .core.assembly import mass_properties, structured_model, subtree_moments
 from .core.checks import inertia_problems, residual_mass_problems
+from .core.points import resolve_point
 from .core.realization import direct_matrices, inverse_matrices
 from .core.tree import FlatTree, LocalData, Topology, flatten, place
 from .description.uncertain import parse_path
@@ -264,21 +265,16 @@ class ModelBatch:
         self.structure = structured_model(tree, self._point(at), moments)
 
     def _point(self, at: Point) -> np.ndarray:
-        shape = self.tree.batch_shape
-        if isinstance(at, str):
-            key = at.strip().upper()
-            if key == "G":
-                return self._props.cg
-            if key == "O":
-                return np.zeros(shape + (3,))
-            if key == "B":
-                return self.tree.cg[..., 0, :]
-            try:
-                return self.tree.anchor[..., self.tree.body_index(at.strip()), :]
-            except KeyError:
-                raise ModelError(f"unknown reference point {at!r}: expected G, O, B, an appendage name "
-                                 "or coordinates") from None
-        return np.broadcast_to(np.asarray(at, dtype=float), shape + (3,))
+        ref = resolve_point(self.tree.topology, at, self.tree.batch_shape)
+        if ref.kind == "G":
+            return self._props.cg
+        if ref.kind == "O":
+            return np.zeros(self.tree.batch_shape + (3,))
+        if ref.kind == "B":
+            return self.tree.cg[..., 0, :]
+        if ref.kind == "anchor":
+            return self.tree.anchor[..., ref.body, :]
+        return ref.coordinates
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -311,9 +307,13 @@ class ModelBatch:
     def reference_point(self) -> np.ndarray:
         return self.structure.point
 
-    def frequency_response(self, omega, model: str = "inverse") -> np.ndarray:
-        """Responses of every sample: shape (*B, n, n, len(omega)) (see :meth:`Model.frequency_response`)."""
-        return np.moveaxis(_response(self.structure, omega, model), -3, -1)
+    def evalfr(self, s, model: str = "inverse") -> np.ndarray:
+        """Every sample's transfer matrix at complex frequencies ``s``: shape (*B, n, n, F).
+
+        ``s`` is (F,), the same for every sample, or (*B, F); see :meth:`Model.evalfr`.
+        ``batch.evalfr(1j * omega)[k]`` is ``batch[k].frequency_response(omega).frdata``.
+        """
+        return np.moveaxis(_response(self.structure, s, model), -3, -1)
 
     def singular_values(self, omega, model: str = "inverse") -> np.ndarray:
         """Singular values of every sample: shape (*B, n, len(omega))."""
@@ -324,7 +324,7 @@ class ModelBatch:
         return inverse_matrices(self.structure) if model == "inverse" else direct_matrices(self.structure)
 
     def poles(self, model: str = "inverse") -> np.ndarray:
-        """Eigenvalues of every sample's state matrix: shape (*B, n_states)."""
+        """Poles of every sample (as :meth:`Model.poles`): shape (*B, n_states)."""
         a = self.state_matrices(model)[0]
         return np.linalg.eigvals(a) if a.shape[-1] else np.zeros(a.shape[:-1], dtype=complex)
 
@@ -348,7 +348,7 @@ class ModelBatch:
                                     modal_inputs=take(s.modal_inputs), omega=take(s.omega), zeta=take(s.zeta),
                                     mode_body=s.mode_body, gyro_inputs=take(s.gyro_inputs),
                                     gyro_momentum=take(s.gyro_momentum))
-        label = self._at if isinstance(self._at, str) else "point"
+        label = resolve_point(self.tree.topology, self._at, self.batch_shape).label
         return Model(self.spacecraft, tree, props, structure, label)
 
     def __repr__(self) -> str:

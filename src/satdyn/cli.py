@@ -26,7 +26,7 @@ from .errors import SatdynError
 __all__ = ["main"]
 
 _AT_HELP = ("reference point of the model: G (centre of mass, default), O (hub reference point), "
-            "B (hub centre of mass), an appendage name (its anchor), or coordinates x,y,z in the hub frame (m)")
+            "B or the hub's name (hub centre of mass), an appendage name (its anchor), or coordinates x,y,z in the hub frame (m)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -351,7 +351,7 @@ def _sigma_structured(args, model, plt) -> int:
         print("satdyn: error: --inputs/--outputs/--channels need the dense model, which is too large here; "
               "plot every channel or use the Python API (Model.frequency_response)", file=sys.stderr)
         return 1
-    data = model.frequency_response_data(model.default_omega(), args.model)
+    data = model.frequency_response(model.default_omega(), args.model)
     source = f"{model.name} ({args.model} model at {model.point_label}, {model.structure.n_states:,} states)"
     fig = analysis.sigma_plot(data, title=args.title or f"Singular values: {source}")
     fig.savefig(args.output, dpi=120, bbox_inches="tight")

@@ -17,6 +17,7 @@ import control
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
+from .core.points import resolve_point
 from .core.frequency import direct_response, inverse_response
 from .core.realization import direct_matrices, inverse_matrices, mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
@@ -177,7 +178,8 @@ class Model:
             removed, as SDT's ``main`` does).
         max_states : int or None
             Refuse to form a dense model with more states than this (``None``:
-            no limit). Large models answer :meth:`frequency_response` without one.
+            no limit). Large models answer :meth:`frequency_response`, :meth:`evalfr`
+            and :meth:`singular_values` without one.
         """
         self._check_dense(max_states)
         sys = control.ss(*direct_matrices(self.structure), inputs=list(self.acceleration_names),
@@ -208,9 +210,15 @@ class Model:
             f"which work on the structured form (model.structure), or pass max_states=None to build it anyway"
         )
 
-    # ---------------------------------------------------------- frequency responses
-    def frequency_response(self, omega, model: str = "inverse") -> np.ndarray:
-        """Frequency response of the direct or inverse model, from the structured form.
+    # ---------------------------------------------------------- frequency responses and poles
+    def frequency_response(self, omega, model: str = "inverse") -> control.FrequencyResponseData:
+        """Frequency response of the direct or inverse model, computed on the structured form.
+
+        The same meaning as python-control's ``sys.frequency_response(omega)``:
+        a ``control.FrequencyResponseData`` with the models' signal names
+        (``.frdata[i, j, k]`` is the gain from input j to output i at
+        ``omega[k]``; ``control.bode_plot`` and :func:`satdyn.analysis.sigma_plot`
+        accept it). No state matrix is formed, so it works at any size.
 
         Parameters
         ----------
@@ -218,32 +226,76 @@ class Model:
             Angular frequencies (rad/s).
         model : {"inverse", "direct"}
 
+        Examples
+        --------
+        >>> from satdyn import Spacecraft, Hub, Inertia
+        >>> m = build_model(Spacecraft(hub=Hub(name="Hub", mass=2.0, inertia=Inertia(xx=1, yy=1, zz=1))))
+        >>> fr = m.frequency_response([1.0, 10.0])
+        >>> fr.frdata[0, 0], fr.input_labels[0], fr.output_labels[0]
+        (array([0.5+0.j, 0.5+0.j]), 'force_x', 'accel_x')
+        """
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        inputs, outputs = self._signals(model)
+        return control.frd(self.evalfr(1j * omega, model), omega, inputs=list(inputs), outputs=list(outputs),
+                           name=f"{identifier(self.name)}_{model}")
+
+    def evalfr(self, s, model: str = "inverse") -> np.ndarray:
+        """The direct or inverse model's transfer matrix at complex frequencies ``s`` (python-control's ``evalfr``).
+
+        Parameters
+        ----------
+        s : complex or array_like of complex
+            Laplace variables (rad/s); ``1j * omega`` on the imaginary axis.
+        model : {"inverse", "direct"}
+
         Returns
         -------
-        ndarray of complex, shape (n, n, len(omega))
-            Outputs, inputs, frequencies, as python-control's ``frequency_response``
-            (``fresp``), channels in the order of :attr:`channels`.
+        ndarray of complex, shape (n, n, len(s))
+            Outputs, inputs, frequencies (never squeezed), channels in the
+            order of :attr:`channels`: what ``frequency_response(omega).frdata``
+            holds for ``s = 1j * omega``.
 
         Examples
         --------
         >>> from satdyn import Spacecraft, Hub, Inertia
         >>> m = build_model(Spacecraft(hub=Hub(name="Hub", mass=2.0, inertia=Inertia(xx=1, yy=1, zz=1))))
-        >>> m.frequency_response([1.0, 10.0])[0, 0]
-        array([0.5+0.j, 0.5+0.j])
+        >>> m.evalfr(1j)[0, 0]
+        array([0.5+0.j])
         """
-        return np.moveaxis(_response(self.structure, omega, model), -3, -1)
+        return np.moveaxis(_response(self.structure, s, model), -3, -1)
 
-    def frequency_response_data(self, omega, model: str = "inverse") -> control.FrequencyResponseData:
-        """The structured frequency response as a python-control ``FrequencyResponseData``.
+    def poles(self, model: str = "inverse") -> np.ndarray:
+        """Poles of the inverse (default) or direct model, as python-control's ``sys.poles()``.
 
-        It carries the signal names, so ``control.bode_plot``, ``sigma_plot``
-        or ``satdyn.analysis.sigma_plot`` accept it; no state matrix is formed.
+        The inverse model's poles are the modes of the free-floating
+        spacecraft; the direct model's are those of the cantilevered
+        appendages and its gyroscopic integrators (at 0).
         """
-        inputs, outputs = ((self.force_names, self.acceleration_names) if model == "inverse"
-                           else (self.acceleration_names, self.force_names))
-        return control.frd(self.frequency_response(omega, model), np.asarray(omega, dtype=float),
-                           inputs=list(inputs), outputs=list(outputs),
-                           name=f"{identifier(self.name)}_{model}")
+        a = (inverse_matrices if model == "inverse" else direct_matrices)(self._structure_for(model))[0]
+        return np.linalg.eigvals(a) if a.size else np.zeros(0, dtype=complex)
+
+    def damp(self, model: str = "inverse") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(wn, zeta, poles)`` as python-control's ``damp`` returns them (nothing is printed).
+
+        ``wn = |p|`` (rad/s), ``zeta = -Re(p) / |p|``; for the printed table of
+        MATLAB's ``damp`` use ``satdyn.analysis.modes_table(model.inverse_model())``.
+        """
+        p = self.poles(model)
+        wn = np.abs(p)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            zeta = np.where(wn > 0, -p.real / np.where(wn > 0, wn, 1.0), -1.0)
+        return wn, zeta, p
+
+    def _structure_for(self, model: str) -> StructuredModel:
+        if model not in ("inverse", "direct"):
+            raise ValueError(f"model must be 'inverse' or 'direct'; got {model!r}")
+        return self.structure
+
+    def _signals(self, model: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """(inputs, outputs) of the inverse or direct model."""
+        self._structure_for(model)
+        return ((self.force_names, self.acceleration_names) if model == "inverse"
+                else (self.acceleration_names, self.force_names))
 
     def default_omega(self, n: int = 2000) -> np.ndarray:
         """A log grid of ``n`` frequencies (rad/s) a decade beyond the modal frequencies on each side."""
@@ -263,31 +315,26 @@ class Model:
 
     # ---------------------------------------------------------- transport
     def point(self, at: Point) -> np.ndarray:
-        """Coordinates in R_b (from O) of a named point or of given coordinates."""
-        if isinstance(at, str):
-            key = at.strip()
-            if key.upper() == "G":
-                return self.total_cg
-            if key.upper() == "O":
-                return np.zeros(3)
-            if key.upper() == "B":
-                return self.hub_cg
-            try:
-                return self.tree.anchor[self.tree.body_index(key)].copy()
-            except KeyError as err:
-                names = ", ".join(repr(n) for n in self.tree.names[1:])
-                detail = err.args[0] if " names several" in str(err.args[0]) else (
-                    f"unknown reference point {key!r}: expected G, O, B, an appendage name"
-                    + (f" ({names})" if names else "") + " or coordinates x,y,z")
-                raise ModelError(detail) from None
-        p = np.asarray(at, dtype=float)
-        if p.shape not in ((3,), (3, 1)) or not np.all(np.isfinite(p)):
-            raise ModelError(f"a reference point needs 3 finite coordinates; got {at!r}")
-        return p.reshape(3)
+        """Coordinates in R_b (from O) of a named point or of given coordinates (m).
+
+        ``"G"``, ``"O"``, ``"B"`` or the hub's name (its centre of mass B), an
+        appendage's name or path (its anchoring point P), or ``[x, y, z]``;
+        see :func:`satdyn.core.points.resolve_point`.
+        """
+        ref = resolve_point(self.tree.topology, at)
+        if ref.kind == "G":
+            return self.total_cg
+        if ref.kind == "O":
+            return np.zeros(3)
+        if ref.kind == "B":
+            return self.hub_cg
+        if ref.kind == "anchor":
+            return self.tree.anchor[ref.body].copy()
+        return ref.coordinates.copy()
 
     def at(self, at: Point) -> Model:
         """The same model written at another point (eq. 2.1): a new :class:`Model`."""
-        label = at.strip() if isinstance(at, str) else "[" + ", ".join(f"{v:g}" for v in self.point(at)) + "]"
+        label = resolve_point(self.tree.topology, at).label
         return Model(self.spacecraft, self.tree, self._props, self.structure.at(self.point(at)), label)
 
     # ---------------------------------------------------------- checks
@@ -315,22 +362,24 @@ def channel_labels(topology) -> tuple[str, ...]:
     return tuple(f"{label} {topology.hub_name}" for label in RIGID_LABELS) + topology.joint_labels
 
 
-def _response(structure: StructuredModel, omega, model: str) -> np.ndarray:
-    omega = np.atleast_1d(np.asarray(omega, dtype=float))
-    if omega.ndim != 1:
-        raise ValueError(f"omega must be a 1-D array of frequencies (rad/s); got shape {omega.shape}")
+def _response(structure: StructuredModel, s, model: str) -> np.ndarray:
+    """The model at complex frequencies ``s`` (F,) or (*batch, F): shape (*batch, F, n, n)."""
+    s = np.atleast_1d(np.asarray(s, dtype=complex))
+    if s.ndim != 1 and s.shape[:-1] != structure.batch_shape:
+        raise ValueError(f"frequencies must be a 1-D array (rad/s); got shape {s.shape}")
     if model == "inverse":
-        return inverse_response(structure, 1j * omega)
+        return inverse_response(structure, s)
     if model == "direct":
-        return direct_response(structure, 1j * omega)
+        return direct_response(structure, s)
     raise ValueError(f"model must be 'inverse' or 'direct'; got {model!r}")
 
 
 def _singular_values(structure: StructuredModel, omega, model: str) -> np.ndarray:
     """Singular values (..., F, n), largest first; the inverse model's are 1/sigma of the direct one's."""
+    s = 1j * np.asarray(omega, dtype=float)
     if model == "inverse":
-        return 1.0 / np.linalg.svd(_response(structure, omega, "direct"), compute_uv=False)[..., ::-1]
-    return np.linalg.svd(_response(structure, omega, model), compute_uv=False)
+        return 1.0 / np.linalg.svd(_response(structure, s, "direct"), compute_uv=False)[..., ::-1]
+    return np.linalg.svd(_response(structure, s, model), compute_uv=False)
 
 
 def _unique_ids(ids: list[str]) -> tuple[str, ...]:
@@ -350,4 +399,4 @@ def _minimal(sys: control.StateSpace) -> control.StateSpace:
     """A minimal realisation that keeps the signal names (MATLAB's tolerance, see analysis.minreal)."""
     from .analysis.algebra import minreal
 
-    return minreal(sys).sys
+    return minreal(sys)

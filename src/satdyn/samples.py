@@ -13,7 +13,7 @@ from .core.assembly import rigid_mass_matrix
 from .description.loading import validate
 from .description.schema import Spacecraft
 
-__all__ = ["flexible_spacecraft", "robotic_arm"]
+__all__ = ["flexible_spacecraft", "robotic_arm", "aocs_spacecraft"]
 
 
 def _inertia(m: np.ndarray) -> dict:
@@ -97,4 +97,83 @@ def robotic_arm(n_links: int = 6, angles=None, as_dict: bool = False):
             "hub": {"name": "Main_body", "mass": 1200.0, "cg": [0.0, 0.0, 1.0],
                     "inertia": {"xx": 1500.0, "yy": 1600.0, "zz": 900.0, "xy": 10.0}},
             "appendages": [link(0)] if n_links else []}
+    return data if as_dict else validate(data)
+
+
+def _modal_data(rng, mass: float, cg: np.ndarray, inertia: np.ndarray, frequencies) -> list:
+    """Participation factors L_P of ``len(frequencies)`` modes whose residual mass stays positive definite."""
+    n = len(frequencies)
+    d_p = rigid_mass_matrix(mass, cg, inertia)
+    v, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+    x = np.diag(np.linspace(0.7, 0.2, n)) @ v[:n] if n <= 6 else rng.normal(size=(n, 6)) * 0.3 / np.sqrt(n)
+    return (x @ np.linalg.cholesky(d_p).T).tolist()
+
+
+def aocs_spacecraft(wheel_speed: float = 150.0, wing_joint: dict | None = None, seed: int = 0,
+                    as_dict: bool = False):
+    """An Earth-observation spacecraft as an AOCS engineer first describes one.
+
+    A 1,500 kg hub; two solar wings ``Wing +Y`` and ``Wing -Y`` of 60 kg on
+    drive mechanisms (revolute joints about the wings' long axis, y), 5
+    cantilevered modes each (0.9 to 25 rad/s, 0.5 % damping); a clamped
+    flexible antenna (3 modes); four reaction wheels in a pyramid (spin axes
+    30 deg above the XY plane, at 45, 135, 225 and 315 deg of azimuth) spinning
+    at ``+-wheel_speed`` rad/s alternately, so that their total angular
+    momentum is zero.
+
+    Parameters
+    ----------
+    wheel_speed : float
+        Spin rate of each wheel (rad/s).
+    wing_joint : dict, optional
+        Replaces the wings' joint (default ``{"type": "revolute", "axis": [0, 1, 0]}``).
+    seed : int
+        Seed of the random modal shapes.
+    as_dict : bool
+        Return the description as a plain dict.
+
+    Examples
+    --------
+    >>> sc = aocs_spacecraft()
+    >>> [a.name for a in sc.appendages][:3]
+    ['Wing +Y', 'Wing -Y', 'Antenna']
+    """
+    rng = np.random.default_rng(seed)
+    joint = {"type": "revolute", "axis": [0, 1, 0]} if wing_joint is None else dict(wing_joint)
+    wing_cg = np.array([0.0, 4.0, 0.0])
+    wing_inertia = np.diag([60 * 8.0**2 / 12, 60 * 0.2, 60 * (8.0**2 / 12 + 0.2)])
+    freqs = [0.9, 2.6, 5.1, 11.0, 25.0]
+    appendages = []
+    for name, sign in (("Wing +Y", 1.0), ("Wing -Y", -1.0)):
+        appendages.append({
+            "name": name, "anchor": [0.0, sign * 1.1, 0.2],
+            "orientation": None if sign > 0 else {"axis": [0, 0, 1], "angle": 180},
+            "joint": joint,
+            "body": {"type": "flexible", "mass": 60.0, "cg": wing_cg.tolist(), "inertia": _inertia(wing_inertia),
+                     "modes": {"participation": _modal_data(rng, 60.0, wing_cg, wing_inertia, freqs),
+                               "reference": "anchor", "frequencies": freqs, "damping": [0.005] * 5}}})
+    ant_cg = np.array([0.0, 0.0, 1.2])
+    ant_inertia = np.diag([12.0, 12.0, 6.0])
+    appendages.append({
+        "name": "Antenna", "anchor": [0.8, 0.0, 1.0],
+        "body": {"type": "flexible", "mass": 25.0, "cg": ant_cg.tolist(), "inertia": _inertia(ant_inertia),
+                 "modes": {"participation": _modal_data(rng, 25.0, ant_cg, ant_inertia, [4.0, 6.5, 18.0]),
+                           "reference": "anchor", "frequencies": [4.0, 6.5, 18.0], "damping": [0.01] * 3}}})
+    elevation = np.deg2rad(30.0)
+    for k in range(4):
+        azimuth = np.deg2rad(45.0 + 90.0 * k)
+        spin = np.array([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth),
+                         np.sin(elevation)])
+        zb = np.array([0.0, 0.0, 1.0])
+        axis = np.cross(zb, spin)
+        angle = float(np.degrees(np.arccos(np.clip(spin @ zb, -1, 1))))
+        appendages.append({
+            "name": f"Wheel {k + 1}", "anchor": (0.4 * spin).tolist(),
+            "orientation": {"axis": axis.tolist(), "angle": angle},
+            "body": {"type": "spinner", "mass": 5.0, "spin_rate": wheel_speed * (1 if k % 2 == 0 else -1),
+                     "spin_inertia": 0.08, "radial_inertia": 0.05}})
+    data = {"name": "AOCS_spacecraft",
+            "hub": {"name": "Bus", "mass": 1500.0, "cg": [0.0, 0.0, 0.9],
+                    "inertia": {"xx": 2100.0, "yy": 1900.0, "zz": 1400.0, "xy": 15.0, "xz": -30.0}},
+            "appendages": appendages}
     return data if as_dict else validate(data)

@@ -92,18 +92,19 @@ def test_append_is_block_diagonal_and_keeps_names():
 def test_minreal_reports_the_states_removed(examples):
     model = satdyn.build_model(satdyn.load(examples / "Spacecraft1.yaml"))
     direct = model.direct_model()
-    red, removed = minreal(direct)
-    assert removed == 2 and red.nstates == direct.nstates - 2
+    red = minreal(direct)
+    assert isinstance(red, control.StateSpace)      # as control.minreal returns, ready for more algebra
+    assert red.nstates == direct.nstates - 2
     assert red.input_labels == direct.input_labels and red.output_labels == direct.output_labels
     np.testing.assert_allclose(_g(red, 3j), _g(direct, 3j), rtol=1e-7, atol=1e-9)
-    assert minreal(direct).message == "2 states removed."
+    integrated = red * control.tf(1, [1, 0])         # the user's first try, which failed on a tuple
+    np.testing.assert_allclose(_g(integrated, 3j), _g(direct, 3j) / 3j, rtol=1e-7, atol=1e-9)
 
 
 def test_minreal_of_integrators_with_vanishing_outputs():
     # A = 0 defeats python-control's default tolerance (N^2 eps ||A||); ours is relative to B and C
     g = control.ss(np.zeros((2, 2)), np.eye(2), 1e-17 * np.ones((1, 2)), [[1.0, 0.0]])
-    red, removed = minreal(g)
-    assert removed == 2 and red.nstates == 0
+    assert minreal(g).nstates == 0
 
 
 def test_inv_is_the_inverse(examples):

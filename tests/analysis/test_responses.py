@@ -21,9 +21,9 @@ def test_sigma_response_is_the_svd_of_the_frequency_response(examples):
 
 
 def test_frequency_response_of_a_static_gain():
-    omega, g = frequency_response(np.array([[1.0, 2.0]]), [1.0, 2.0])
-    assert g.shape == (1, 2, 2)
-    np.testing.assert_allclose(g[:, :, 1], [[1.0, 2.0]])
+    fr = frequency_response(np.array([[1.0, 2.0]]), [1.0, 2.0])
+    assert isinstance(fr, control.FrequencyResponseData) and fr.frdata.shape == (1, 2, 2)
+    np.testing.assert_allclose(fr.frdata[:, :, 1], [[1.0, 2.0]])
 
 
 def test_default_omega_resolves_lightly_damped_modes(examples):

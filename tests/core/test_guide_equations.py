@@ -67,7 +67,7 @@ def test_flexible_appendage_on_a_revolute_joint(seed):
                                            "damping": body["z"].tolist()}}}]})
     model = satdyn.build_model(sc, at="O")
     omega = np.array([0.5, 5.0, 17.0, 60.0])
-    ours = model.frequency_response(omega, "direct")
+    ours = model.evalfr(1j * omega, "direct")
     dense = model.direct_model()
     for k, w in enumerate(omega):
         ref = literal_direct_model(hub, anchor, tm, axis, angle, body, 1j * w)
@@ -165,7 +165,7 @@ def test_flexible_panel_at_the_end_of_an_articulated_boom(seed):
     model = satdyn.build_model(sc, at="O")
     assert model.channels[6:] == ("Joint: Panel/Boom", "Joint: Boom/Hub")
     omega = np.array([0.3, 4.0, 25.0])
-    ours = model.frequency_response(omega, "direct")
+    ours = model.evalfr(1j * omega, "direct")
     for k, w in enumerate(omega):
         ref = literal_assembly(children, 1j * w)
         ref[:6, :6] += rigid_mass_matrix(300.0, hub_cg, hub_inertia)

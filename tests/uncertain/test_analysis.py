@@ -86,7 +86,7 @@ def test_peak_gain_is_refined_between_the_grid_points(um):
     largest, where = peak_response(batch, coarse)
     for k, v in enumerate(values):
         m = um.model_at(v)
-        h00 = np.abs(m.frequency_response(dense)[0, 0])
+        h00 = np.abs(m.frequency_response(dense).frdata[0, 0])
         assert channel[k] == pytest.approx(h00.max(), rel=1e-4)
         sv = m.singular_values(dense)[0]
         assert largest[k] == pytest.approx(sv.max(), rel=1e-4)

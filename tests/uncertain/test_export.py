@@ -48,7 +48,7 @@ def test_json_rebuilds_the_models_at_sampled_values(um, tmp_path):
         for v in values:
             deltas = [normalised(p, x) for p, x in zip(doc["parameters"], v)]
             got = close(*(np.array(m[k], dtype=float) for k in "ABCD"), sizes, deltas, OMEGA)
-            ref = um.model_at(v).frequency_response(OMEGA, name)
+            ref = um.model_at(v).frequency_response(OMEGA, name).frdata
             assert_allclose(got, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 
@@ -62,7 +62,7 @@ def test_mat_file_holds_what_matlab_needs(um, tmp_path):
     v = um.random_values(1, seed=1)[0]
     deltas = [(x - q.v0) / (q.a - q.c * x) for q, x in zip(p, v)]
     got = close(inv.A, inv.B, inv.C, inv.D, np.atleast_1d(inv.block_sizes), deltas, OMEGA)
-    ref = um.model_at(v).frequency_response(OMEGA)
+    ref = um.model_at(v).frequency_response(OMEGA).frdata
     assert_allclose(got, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
 
 

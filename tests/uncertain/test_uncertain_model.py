@@ -62,7 +62,7 @@ def assert_lft_matches_builds(um, values, models=("inverse", "direct")):
     for model in models:
         us = um.lft(model)
         batch = um.batch(values)
-        ref = batch.frequency_response(OMEGA, model)
+        ref = batch.evalfr(1j * OMEGA, model)
         for k, v in enumerate(values):
             got = us.close(v).frequency_response(OMEGA).frdata
             scale = np.abs(ref[k]).max(axis=(0, 1))
@@ -107,7 +107,7 @@ def test_nominal_of_the_lft_is_the_nominal_model(examples):
     um = uncertain_model(examples / "Spacecraft1u.yaml")
     us = um.lft("inverse")
     assert us.n_states == um.nominal.structure.n_states
-    ref = um.nominal.frequency_response(OMEGA)
+    ref = um.nominal.frequency_response(OMEGA).frdata
     assert_allclose(us.nominal.frequency_response(OMEGA).frdata, ref, rtol=1e-9, atol=1e-12)
     assert us.inputs == um.nominal.force_names and us.outputs == um.nominal.acceleration_names
 

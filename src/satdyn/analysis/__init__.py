@@ -13,7 +13,7 @@
 matplotlib is imported only when a figure is drawn.
 """
 
-from .algebra import Reduction, append, dcgain, feedback, inv, minreal
+from .algebra import append, dcgain, feedback, inv, minreal
 from .modes import Mode, ModesTable, modes_table
 from .plots import bode_plot, impulse_plot, sigma_envelope_plot, sigma_plot, step_plot
 from .responses import default_omega, default_time, frequency_response, sigma_response, time_response
@@ -22,7 +22,6 @@ __all__ = [
     "Mode",
     "ModesTable",
     "modes_table",
-    "Reduction",
     "append",
     "dcgain",
     "feedback",

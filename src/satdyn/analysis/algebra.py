@@ -5,7 +5,7 @@ python-control has ``feedback(sys1, sys2, sign)`` on whole systems and
 ``feedback(sys1, sys2, feedin, feedout)`` that closes a loop on a subset of
 channels chosen by index, which is what the sessions of the SDT guide use
 (section 3.7). This module offers that form, and MATLAB's ``append``,
-``minreal`` (reporting how many states went) and ``inv``, all keeping the
+``minreal`` (returning a ``StateSpace``, as python-control's) and ``inv``, all keeping the
 signal names of their operands.
 
 Channel indices are 0-based, as everywhere in Python; pass ``base=1`` to
@@ -16,12 +16,12 @@ Channel indices are 0-based, as everywhere in Python; pass ``base=1`` to
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from typing import NamedTuple, Union
+from typing import Union
 
 import control
 import numpy as np
 
-__all__ = ["feedback", "append", "minreal", "Reduction", "inv", "dcgain", "as_ss"]
+__all__ = ["feedback", "append", "minreal", "inv", "dcgain", "as_ss"]
 
 Channels = Union[int, str, Iterable[Union[int, str]], None]
 
@@ -209,20 +209,8 @@ def _blockdiag(blocks: list[np.ndarray]) -> np.ndarray:
     return out
 
 
-class Reduction(NamedTuple):
-    """The result of :func:`minreal`: the reduced model and how many states went."""
-
-    sys: control.StateSpace
-    removed: int
-
-    @property
-    def message(self) -> str:
-        """MATLAB's note, e.g. ``"2 states removed."``."""
-        return f"{self.removed} state{'s' if self.removed != 1 else ''} removed."
-
-
-def minreal(sys, tol: float | None = None) -> Reduction:
-    """Minimal realisation that keeps the signal names, like MATLAB's ``minreal``.
+def minreal(sys, tol: float | None = None) -> control.StateSpace:
+    """Minimal realisation that keeps the signal names, like ``control.minreal`` and MATLAB's ``minreal``.
 
     Parameters
     ----------
@@ -237,28 +225,33 @@ def minreal(sys, tol: float | None = None) -> Reduction:
 
     Returns
     -------
-    Reduction
-        ``(sys, removed)``: the reduced model (its states renamed ``x[i]``,
-        since they are combinations of the old ones) and the number of states
-        removed; ``Reduction.message`` is MATLAB's ``"n states removed."``.
+    control.StateSpace
+        The reduced model, with the input and output names of ``sys`` (its
+        states are renamed ``x[i]``: they are combinations of the old ones).
+        The number of states removed, which MATLAB prints (``"2 states
+        removed."``), is ``sys.nstates - minreal(sys).nstates``.
 
     Examples
     --------
     >>> g = control.ss([[-1, 0], [0, -2]], [[1], [0]], [[1, 1]], 0, inputs=["u"], outputs=["y"])
-    >>> red, removed = minreal(g)
-    >>> red.nstates, removed, red.input_labels
+    >>> red = minreal(g)
+    >>> red.nstates, g.nstates - red.nstates, red.input_labels
     (1, 1, ['u'])
+
+    The result is a ``StateSpace``, so the algebra of python-control goes on:
+
+    >>> (minreal(g) * control.tf(1, [1, 0])).nstates
+    2
     """
     g = as_ss(sys)
     if g.nstates == 0:
-        return Reduction(g, 0)
+        return g
     if tol is None:
         norms = [np.linalg.norm(np.asarray(m, dtype=float)) for m in (g.A, g.B, g.C)]
         tol = float(np.sqrt(np.finfo(float).eps) * max(norms))
     red = g.minreal(tol) if tol > 0 else g.minreal()
-    out = control.ss(red.A, red.B, red.C, red.D, inputs=list(g.input_labels), outputs=list(g.output_labels),
-                     name=g.name)
-    return Reduction(out, g.nstates - out.nstates)
+    return control.ss(red.A, red.B, red.C, red.D, inputs=list(g.input_labels), outputs=list(g.output_labels),
+                      name=g.name)
 
 
 def inv(sys) -> control.StateSpace:

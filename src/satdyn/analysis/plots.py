@@ -74,7 +74,7 @@ def sigma_plot(sys_or_list, omega=None, ax=None, *, db: bool = True, labels: Seq
     ----------
     sys_or_list : control.StateSpace or FrequencyResponseData, or a list of them
         The models; each is drawn in its own colour, all its singular values
-        in that colour. Frequency-response data (``Model.frequency_response_data``,
+        in that colour. Frequency-response data (``Model.frequency_response``,
         for models too large for a state matrix) are drawn at their own frequencies.
     omega : array_like, optional
         Frequencies (rad/s); default a grid refined at the models' lightly
@@ -219,7 +219,8 @@ def bode_plot(sys, omega=None, ax=None, *, inputs=None, outputs=None, pairs: str
     else:
         mag_ax, ph_ax = ax
     fig = mag_ax.figure
-    w, resp = frequency_response(g, default_omega(g) if omega is None else omega)
+    fr = frequency_response(g, default_omega(g) if omega is None else omega)
+    w, resp = np.asarray(fr.omega, dtype=float), np.asarray(fr.frdata).reshape(fr.noutputs, fr.ninputs, -1)
     for o, i in chosen:
         h = resp[o, i]
         with np.errstate(divide="ignore"):

@@ -70,27 +70,53 @@ def default_omega(systems, n: int = 1000) -> np.ndarray:
     return out[out > 0]
 
 
-def frequency_response(sys, omega=None) -> tuple[np.ndarray, np.ndarray]:
-    """``(omega, G)`` with ``G[i, j, k]`` the complex gain from input j to output i at ``omega[k]`` (rad/s).
+def frequency_response(sys, omega=None) -> control.FrequencyResponseData:
+    """Frequency response of a model, as python-control's ``frequency_response``, on satdyn's default grid.
 
-    ``sys`` may also be a ``control.FrequencyResponseData`` (e.g. from
-    ``Model.frequency_response_data``), whose own frequencies are used.
+    Parameters
+    ----------
+    sys : control.StateSpace, TransferFunction, FrequencyResponseData or array_like
+        The model (a matrix is a static gain). A ``FrequencyResponseData``
+        (e.g. from ``Model.frequency_response``) is returned as it is.
+    omega : array_like, optional
+        Frequencies (rad/s); default :func:`default_omega`, refined at the
+        lightly damped modes.
+
+    Returns
+    -------
+    control.FrequencyResponseData
+        ``.omega`` and ``.frdata[i, j, k]``, the gain from input j to output
+        i at ``omega[k]``, with the model's signal names. Unlike
+        python-control's, the state matrix is diagonalised once for all
+        frequencies when it can be.
+
+    Examples
+    --------
+    >>> fr = frequency_response(control.ss([[-1.0]], [[1.0]], [[1.0]], [[0.0]]), [0.0, 1.0])
+    >>> fr.frdata[0, 0].round(3)
+    array([1. +0.j , 0.5-0.5j])
     """
     if isinstance(sys, control.FrequencyResponseData):
         if omega is not None:
             raise ValueError("a FrequencyResponseData model has its own frequencies; omega must be None")
-        return np.asarray(sys.omega, dtype=float), np.asarray(sys.complex).reshape(sys.noutputs, sys.ninputs, -1)
+        return sys
     g = as_ss(sys)
     omega = default_omega(g) if omega is None else np.atleast_1d(np.asarray(omega, dtype=float))
     if omega.ndim != 1 or np.any(omega < 0):
         raise ValueError("omega must be a 1-D array of frequencies >= 0 (rad/s)")
+    return control.frd(_gains(g, omega), omega, inputs=list(g.input_labels), outputs=list(g.output_labels),
+                       name=g.name)
+
+
+def _gains(g: control.StateSpace, omega: np.ndarray) -> np.ndarray:
+    """G[i, j, k], the complex gain from input j to output i at ``omega[k]`` (rad/s)."""
     a = np.asarray(g.A, dtype=complex)
     b, c = np.asarray(g.B, dtype=complex), np.asarray(g.C, dtype=complex)
     d = np.asarray(g.D, dtype=complex).reshape(g.noutputs, g.ninputs)
     out = np.empty((g.noutputs, g.ninputs, omega.size), dtype=complex)
     if g.nstates == 0:
         out[:] = d[:, :, None]
-        return omega, out
+        return out
     # one eigendecomposition instead of a solve per frequency when A is diagonalisable
     lam, v = np.linalg.eig(a)
     if np.linalg.cond(v) < 1e8:
@@ -101,7 +127,7 @@ def frequency_response(sys, omega=None) -> tuple[np.ndarray, np.ndarray]:
         eye = np.eye(len(a))
         for k, wk in enumerate(omega):
             out[:, :, k] = d + c @ np.linalg.solve(1j * wk * eye - a, b)
-    return omega, out
+    return out
 
 
 def sigma_response(sys, omega=None) -> tuple[np.ndarray, np.ndarray]:
@@ -129,7 +155,8 @@ def sigma_response(sys, omega=None) -> tuple[np.ndarray, np.ndarray]:
     array([[2. , 2. ],
            [0.5, 0.5]])
     """
-    omega, g = frequency_response(sys, omega)
+    fr = frequency_response(sys, omega)
+    omega, g = np.asarray(fr.omega, dtype=float), np.asarray(fr.frdata).reshape(fr.noutputs, fr.ninputs, -1)
     with np.errstate(all="ignore"):
         sv = np.linalg.svd(np.moveaxis(g, 2, 0), compute_uv=False)
     return omega, np.ascontiguousarray(sv.T)

@@ -50,8 +50,29 @@ def bulk_allocation():
 
 
 def identifier(text: str) -> str:
-    """A python-control signal name made of a label: letters, digits, '_' only."""
-    out = "".join(c if c.isalnum() else "_" for c in text)
+    """A python-control signal name made of a label: letters, digits, '_' only.
+
+    A sign that starts a word keeps its meaning (``"Wing +Y"`` -> ``Wing_plus_Y``,
+    ``"Wing -Y"`` -> ``Wing_minus_Y``), so that mirror-image appendages get
+    names that say which is which; other characters become ``_``.
+
+    Examples
+    --------
+    >>> identifier("Wing -Y"), identifier("Solar-Array #2"), identifier("A+B")
+    ('Wing_minus_Y', 'Solar_Array_2', 'A_plus_B')
+    """
+    chars = []
+    for k, c in enumerate(text):
+        before = text[k - 1] if k else " "
+        after = text[k + 1] if k + 1 < len(text) else " "
+        if c == "+":
+            c = "_plus_"
+        elif c == "-" and not before.isalnum() and after.isalnum():
+            c = "_minus_"
+        elif not c.isalnum():
+            c = "_"
+        chars.append(c)
+    out = "".join(chars)
     while "__" in out:
         out = out.replace("__", "_")
     out = out.strip("_") or "body"

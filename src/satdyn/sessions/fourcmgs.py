@@ -112,16 +112,20 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     spacecraft, printed = load_four_cmgs(path)
     model = satdyn.build_model(spacecraft)
     t.out("\n".join(printed))
-    t.cmd("Md, removed = minreal(model.direct_model())                 # mod.DynamicModel")
-    md_full, removed = minreal(model.direct_model())
+    t.cmd("Md = minreal(model.direct_model())                 # mod.DynamicModel")
+    unreduced = model.direct_model()
+    md_full = minreal(unreduced)
+    removed = unreduced.nstates - md_full.nstates
     t.out(f"{removed} states removed.")
     t.cmd("model.channels                                              # mod.liste_IOs")
     t.out("\n".join(model.channels))
     t.cmd("Md = Md[3:10, 3:10]     # Md(4:10,4:10): 3-axis rotations + the 4 gimbals")
     md = md_full[3:10, 3:10]
     labels = [c.replace(" Platform", "").replace("/Platform", "") for c in model.channels[3:10]]
-    t.cmd("M3x3, removed = minreal(Md[0:3, 0:3])   # the total angular momentum is zero:")
-    m3, removed3 = minreal(md[0:3, 0:3])
+    t.cmd("M3x3 = minreal(Md[0:3, 0:3])   # the total angular momentum is zero:")
+    unreduced = md[0:3, 0:3]
+    m3 = minreal(unreduced)
+    removed3 = unreduced.nstates - m3.nstates
     t.out(f"{removed3} states removed.")
     t.out(_static_text(m3.D, labels[:3]) if m3.nstates == 0 else str(m3))
     t.out("% ==> the 3x3 model is static: no gyroscopic coupling between the platform and the inertial frame")
@@ -144,21 +148,25 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
 
     # ---------------------------------------------------------- precession-rate loop
     t.cmd("integrators = control.ss(0*I7, I7, I7, 0*I7)   # first integrators: rates on the outputs\n"
-          "Gv, removed = minreal(integrators * Mi)        # Gv = minreal((int*eye(7))*Mi)")
+          "Gv = minreal(integrators * Mi)        # Gv = minreal((int*eye(7))*Mi)")
     i7, z7 = np.eye(7), np.zeros((7, 7))
     rate_names = ["rate_x", "rate_y", "rate_z"] + [f"gimbal_rate_{k}" for k in range(1, 5)]
     integrators = control.ss(z7, i7, i7, z7, inputs=list(mi.output_labels), outputs=rate_names)
-    gv, removed_v = minreal(integrators * mi)
+    unreduced = integrators * mi
+    gv = minreal(unreduced)
+    removed_v = unreduced.nstates - gv.nstates
     gv = control.ss(gv.A, gv.B, gv.C, gv.D, inputs=list(mi.input_labels), outputs=rate_names)
     t.out(f"{removed_v} states removed.")
     t.cmd(f"K = np.diag([1, 1, 1, {PRECESSION_GAIN}, {PRECESSION_GAIN}, {PRECESSION_GAIN}, {PRECESSION_GAIN}])\n"
           "bf2 = feedback(Gv * K, np.eye(4), [3, 4, 5, 6], [3, 4, 5, 6])   # feedback(...,eye(4),4:7,4:7)\n"
-          "bf2, removed = minreal(bf2)")
+          "bf2 = minreal(bf2)")
     k_rate = np.diag([1.0, 1.0, 1.0] + [PRECESSION_GAIN] * 4)
     shaped = gv * k_rate
     shaped = control.ss(shaped.A, shaped.B, shaped.C, shaped.D, inputs=["torque_x", "torque_y", "torque_z"]
                         + [f"gimbal_rate_ref_{k}" for k in range(1, 5)], outputs=rate_names)
-    bf2, removed_2 = minreal(feedback(shaped, np.eye(4), [3, 4, 5, 6], [3, 4, 5, 6]))
+    unreduced = feedback(shaped, np.eye(4), [3, 4, 5, 6], [3, 4, 5, 6])
+    bf2 = minreal(unreduced)
+    removed_2 = unreduced.nstates - bf2.nstates
     t.out(f"{removed_2} states removed.")
     t.cmd("print(modes_table(bf2))                                     # damp(bf2)")
     modes_2 = modes_table(bf2)
@@ -171,12 +179,14 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
 
     # ---------------------------------------------------------- attitude loop
     t.cmd("sint = control.ss(0, 1, [[1], [0]], [[0], [1]])   # second integrator: angle and rate on outputs\n"
-          "Gpv, removed = minreal(append(sint, sint, sint, 1, 1, 1, 1) * bf2)")
+          "Gpv = minreal(append(sint, sint, sint, 1, 1, 1, 1) * bf2)")
     sints = []
     for axis in "xyz":
         sints.append(control.ss(0, 1, [[1], [0]], [[0], [1]], inputs=[f"rate_{axis}"],
                                 outputs=[f"angle_{axis}", f"rate_{axis}"]))
-    gpv, removed_pv = minreal(append(*sints, np.eye(4)) * bf2)
+    unreduced = append(*sints, np.eye(4)) * bf2
+    gpv = minreal(unreduced)
+    removed_pv = unreduced.nstates - gpv.nstates
     out_names = ["angle_x", "rate_x", "angle_y", "rate_y", "angle_z", "rate_z"] + rate_names[3:]
     t.out(f"{removed_pv} states removed.")
     t.cmd("guidance = np.block([[I3, 0], [0, np.linalg.pinv(J0)]])   # CMG guidance\n"

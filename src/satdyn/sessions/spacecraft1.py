@@ -47,8 +47,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
         return t.skip(f"{path} not found")
     t.cmd("model = satdyn.build_model(satdyn.load('Spacecraft1.m'))    # mod = main('Spacecraft1')")
     model = satdyn.build_model(satdyn.load(path))
-    t.cmd("Md, removed = minreal(model.direct_model())                 # SDT's main reduces the model")
-    md, removed = minreal(model.direct_model())
+    t.cmd("Md = minreal(model.direct_model())                 # SDT's main reduces the model")
+    unreduced = model.direct_model()
+    md = minreal(unreduced)
+    removed = unreduced.nstates - md.nstates
     t.out(f"{removed} states removed.")
     t.out("% 1 flexible mode removed (due to the symmetry of the flexible appendages)")
     t.cmd("model.total_cg                                              # mod.TotalCg")

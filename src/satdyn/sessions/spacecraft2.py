@@ -49,8 +49,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     model = satdyn.build_model(satdyn.load(path))
     t.cmd("model.channels                      # mod.liste_IOs: now the dynamic model is 7x7")
     t.out("\n".join(model.channels))
-    t.cmd("Md, removed = minreal(model.direct_model())                 # mod.DynamicModel")
-    md, removed = minreal(model.direct_model())
+    t.cmd("Md = minreal(model.direct_model())                 # mod.DynamicModel")
+    unreduced = model.direct_model()
+    md = minreal(unreduced)
+    removed = unreduced.nstates - md.nstates
     t.out(f"{removed} states removed.   % the 6 flexible modes stay controllable and observable")
     t.cmd("Mi = model.inverse_model(minimal=True)                      # mod.InverseTotalModel")
     mi = model.inverse_model(minimal=True)

@@ -52,8 +52,10 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     t.cmd("model = satdyn.build_model(satdyn.load('Spacecraft5.m'))    # mod = main('Spacecraft5')")
     model = satdyn.build_model(satdyn.load(path))
     full = model.direct_model()
-    t.cmd("Md, removed = minreal(model.direct_model())                 # mod.DynamicModel")
-    md, removed = minreal(full)
+    t.cmd("Md = minreal(model.direct_model())                 # mod.DynamicModel")
+    unreduced = full
+    md = minreal(unreduced)
+    removed = unreduced.nstates - md.nstates
     t.out(f"{removed} states removed.   % {full.nstates} -> {md.nstates}: one flexible mode (2 states) "
           f"and two pairs of gyroscopic integrators")
     t.cmd("print(modes_table(Md))                                      # damp(Md)")
@@ -64,10 +66,12 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     modes = modes_table(mi)
     t.out(modes)
     t.cmd("rates = append(np.eye(3), control.ss(0*I3, I3, I3, 0*I3))    # integrate the 3 angular accelerations\n"
-          "G, removed = minreal(rates * Mi)")
+          "G = minreal(rates * Mi)")
     i3, z3 = np.eye(3), np.zeros((3, 3))
     rates = append(np.eye(3), control.ss(z3, i3, i3, z3))
-    g, removed_rates = minreal(rates * mi)
+    unreduced = rates * mi
+    g = minreal(unreduced)
+    removed_rates = unreduced.nstates - g.nstates
     t.out(f"{removed_rates} states removed.   % {mi.nstates} + 3 -> {g.nstates}: the gyroscopic integrators "
           f"disappear")
     t.cmd("sigma_plot(Mi)                                              # sigma(Mi): Figure 3.3")

@@ -21,6 +21,7 @@ import numpy as np
 from ..batch import _assign
 from ..core.lft import INTEGRATOR, Lft, constant
 from ..core.lft_assembly import SymbolicData, direct_lft, lft_tree, mass_properties_lft
+from ..core.points import resolve_point
 from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
 from ..errors import ModelError
@@ -166,17 +167,16 @@ def symbolic_data(umodel) -> tuple:
 
 
 def _point(umodel, topology, data, placed, mass_props) -> Lft:
-    at = umodel.at
-    if isinstance(at, str):
-        key = at.strip().upper()
-        if key == "G":
-            return mass_props[1]
-        if key == "O":
-            return constant(np.zeros((3, 1)))
-        if key == "B":
-            return data.array("cg", (0,), (3, 1))
-        return placed.anchor[topology.body_index(at.strip())]
-    return constant(np.asarray(at, dtype=float).reshape(3, 1))
+    ref = resolve_point(topology, umodel.at)
+    if ref.kind == "G":
+        return mass_props[1]
+    if ref.kind == "O":
+        return constant(np.zeros((3, 1)))
+    if ref.kind == "B":
+        return data.array("cg", (0,), (3, 1))
+    if ref.kind == "anchor":
+        return placed.anchor[ref.body]
+    return constant(ref.coordinates.reshape(3, 1))
 
 
 def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
