@@ -7,6 +7,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 import satdyn
+from satdyn.analysis import minreal
 
 NAMES = ["Spacecraft1", "Spacecraft2", "Spacecraft3", "Spacecraft4", "Spacecraft5", "FOUR_CMGs",
          "TwoLinkArm", "SpaceRoboticArm", "Exercise_SpaceRoboticArm", "APPENDAGE1", "Spacecraft1_debris",
@@ -45,8 +46,12 @@ def test_yaml_and_m_files_give_the_same_model(examples, name):
     assert a.channels == b.channels
     assert_allclose(b.total_mass, a.total_mass, rtol=1e-12)
     assert_allclose(b.total_cg, a.total_cg, atol=1e-12)
-    for key in "ABCD":
-        assert_allclose(getattr(b.direct_model(), key), getattr(a.direct_model(), key), rtol=1e-9, atol=1e-9)
+    # the same transfer (the basis of combined gyroscopic integrators is not unique)
+    da, db = a.direct_model(), b.direct_model()
+    assert da.nstates == db.nstates
+    assert_allclose(db.D, da.D, rtol=1e-9, atol=1e-9)
+    for s in (0.3j, 2.0j, 40.0j, 1.0 + 5.0j):
+        assert_allclose(db(s), da(s), rtol=1e-9, atol=1e-9)
 
 
 def test_spacecraft1_symmetric_appendages_leave_one_uncontrollable_mode(examples):
@@ -87,7 +92,7 @@ def test_spacecraft5_wheels_need_a_single_pair_of_integrators(examples):
     """Section 3.6: 3 wheels -> 3 pairs of integrators, reduced to one; a slow gyroscopic mode."""
     model = satdyn.build_model(load(examples, "Spacecraft5"))
     direct = model.direct_model()
-    assert direct.nstates == 12 + 6
+    assert direct.nstates == 12 + 2   # G/s realised with rank(G) integrators (SDT's realisation has 6)
     minimal = model.direct_model(minimal=True)
     assert minimal.nstates == 10 + 2  # one flexible mode and two pairs of integrators removed
     slow = frequencies(model.inverse_model(minimal=True))[0]
@@ -101,7 +106,7 @@ def test_four_cmgs_zero_total_momentum_makes_the_rotation_block_static(examples)
     assert model.channels[6:] == tuple(f"Joint: CMG #{i}/Platform" for i in range(1, 5))
     direct = model.direct_model()
     rotation = direct[3:6, 3:6]
-    assert rotation.minreal().nstates == 0
+    assert minreal(rotation).nstates == 0
     assert_allclose(np.asarray(rotation(1j)).real, model.inertia_at_cg, rtol=1e-9, atol=1e-12)
 
 

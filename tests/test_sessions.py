@@ -40,7 +40,7 @@ def test_spacecraft5_gyroscopic_mode():
     r = spacecraft5.run()
     assert r.figures == []                                   # no output folder, no file
     assert r.values["gyro_frequency"] < 1.0
-    assert r.values["removed"] == 6                          # one mode and two pairs of integrators
+    assert r.values["removed"] == 2                          # one mode (the wheels have rank(G) = 2 integrators)
     assert r.values["removed_with_rates"] == 2
 
 

@@ -347,7 +347,7 @@ class ModelBatch:
         structure = StructuredModel(point=take(s.point), mass_matrix=take(s.mass_matrix),
                                     modal_inputs=take(s.modal_inputs), omega=take(s.omega), zeta=take(s.zeta),
                                     mode_body=s.mode_body, gyro_inputs=take(s.gyro_inputs),
-                                    gyro_momentum=take(s.gyro_momentum))
+                                    gyro_momentum=take(s.gyro_momentum), gyro_body=s.gyro_body)
         label = resolve_point(self.tree.topology, self._at, self.batch_shape).label
         return Model(self.spacecraft, tree, props, structure, label)
 

@@ -546,7 +546,10 @@ def render_summary(model, source: str, minimal: bool = False) -> str:
     out += [f"  {i + 1:3d}  {label}" for i, label in enumerate(model.channels)]
     out.append("")
     kind = "minimal realisation" if minimal else "realisation"
-    composition = (f"{len(s.omega)} cantilevered modes, {len(s.gyro_momentum)} spinning tops")
+    tops = len(model.tree.spinner_body)
+    composition = f"{len(s.omega)} cantilevered modes, {tops} spinning top{'s' if tops != 1 else ''}"
+    if tops:
+        composition += f", {2 * len(s.gyro_momentum)} gyroscopic integrators (rank of G)"
     if not dense:
         out.append(f"Direct and inverse models: {s.n_states:,} states ({composition}; cantilevered modes "
                    f"from {s.omega.min():.3g} to {s.omega.max():.3g} rad/s)" if len(s.omega) else

@@ -18,6 +18,7 @@ import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
 from .core.points import resolve_point
+from .core.reduction import minimal_structure
 from .core.frequency import direct_response, inverse_response
 from .core.realization import direct_matrices, inverse_matrices, mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
@@ -153,15 +154,44 @@ class Model:
 
     @cached_property
     def state_names(self) -> tuple[str, ...]:
-        """Names of the states of the (non-minimal) realisation."""
+        """Names of the states of the full realisation.
+
+        Per flexible body its modal coordinates then their rates
+        (``<body>_eta<k>``, ``<body>_deta<k>``); then the gyroscopic
+        integrators: ``<top>_gyro_x``, ``<top>_gyro_y`` per spinning top, or
+        ``gyro_<j>`` when the tops' momenta cancel in some direction and
+        fewer integrators than two per top realise G/s exactly.
+        """
+        return self._state_names(self.structure, np.arange(self.structure.omega.shape[-1]))
+
+    def _state_names(self, sm: StructuredModel, origin: np.ndarray) -> tuple[str, ...]:
         ids = _unique_ids([identifier(p.split("/", 1)[-1]) for p in self.tree.paths])
-        names = []
+        number = {}  # original mode -> its rank k within its body
         for body, idx in mode_groups(self.structure):
-            names += [f"{ids[body]}_eta{k + 1}" for k in range(len(idx))]
-            names += [f"{ids[body]}_deta{k + 1}" for k in range(len(idx))]
-        for body in self.tree.spinner_body:
-            names += [f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"]
+            number.update({int(m): k + 1 for k, m in enumerate(idx)})
+        names, shared = [], 0
+        for body, idx in mode_groups(sm):
+            eta, deta = [], []
+            for m in idx:
+                if origin[m] >= 0:
+                    eta.append(f"{ids[body]}_eta{number[int(origin[m])]}")
+                    deta.append(f"{ids[body]}_deta{number[int(origin[m])]}")
+                else:  # a combination of identical modes of several bodies
+                    shared += 1
+                    eta.append(f"shared_eta{shared}")
+                    deta.append(f"shared_deta{shared}")
+            names += eta + deta
+        for j, body in enumerate(sm.gyro_body):
+            names += ([f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"] if body >= 0
+                      else [f"gyro_{2 * j + 1}", f"gyro_{2 * j + 2}"])
         return tuple(names)
+
+    def _realisation(self, minimal: bool) -> tuple[StructuredModel, tuple[str, ...]]:
+        """The structure to realise and its state names (minimal: :func:`~satdyn.core.reduction.minimal_structure`)."""
+        if not minimal:
+            return self.structure, self.state_names
+        sm, origin = minimal_structure(self.structure)
+        return sm, self._state_names(sm, origin)
 
     # ---------------------------------------------------------- models
     def direct_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
@@ -174,33 +204,35 @@ class Model:
         Parameters
         ----------
         minimal : bool
-            Return a minimal realisation (uncontrollable or unobservable states
-            removed, as SDT's ``main`` does).
+            Return a minimal realisation (as SDT's ``main`` does), computed on
+            the structure (:mod:`satdyn.core.reduction`): modes that no input
+            excites go, identical modes of identical appendages are combined
+            (states ``shared_eta<j>``), the other states keep their names.
         max_states : int or None
             Refuse to form a dense model with more states than this (``None``:
             no limit). Large models answer :meth:`frequency_response`, :meth:`evalfr`
             and :meth:`singular_values` without one.
         """
-        self._check_dense(max_states)
-        sys = control.ss(*direct_matrices(self.structure), inputs=list(self.acceleration_names),
-                         outputs=list(self.force_names), states=list(self.state_names) or None,
-                         name=f"{identifier(self.name)}_direct")
-        return _minimal(sys) if minimal else sys
+        sm, states = self._realisation(minimal)
+        self._check_dense(max_states, sm.n_states)
+        return control.ss(*direct_matrices(sm), inputs=list(self.acceleration_names),
+                          outputs=list(self.force_names), states=list(states) or None,
+                          name=f"{identifier(self.name)}_direct")
 
     def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.
 
-        The exact inverse of :meth:`direct_model` (SDT's ``InverseTotalModel``).
-        Its poles are the modes of the free-floating spacecraft.
+        The exact inverse of :meth:`direct_model` (SDT's ``InverseTotalModel``),
+        with the same states. Its poles are the modes of the free-floating
+        spacecraft.
         """
-        self._check_dense(max_states)
-        sys = control.ss(*inverse_matrices(self.structure), inputs=list(self.force_names),
-                         outputs=list(self.acceleration_names), states=list(self.state_names) or None,
-                         name=f"{identifier(self.name)}_inverse")
-        return _minimal(sys) if minimal else sys
+        sm, states = self._realisation(minimal)
+        self._check_dense(max_states, sm.n_states)
+        return control.ss(*inverse_matrices(sm), inputs=list(self.force_names),
+                          outputs=list(self.acceleration_names), states=list(states) or None,
+                          name=f"{identifier(self.name)}_inverse")
 
-    def _check_dense(self, max_states: int | None) -> None:
-        nx = self.structure.n_states
+    def _check_dense(self, max_states: int | None, nx: int) -> None:
         if max_states is None or nx <= max_states:
             return
         gib = nx * nx * 8 / 2**30
@@ -393,10 +425,3 @@ def _unique_ids(ids: list[str]) -> tuple[str, ...]:
             seen[i] = 1
             out.append(i)
     return tuple(out)
-
-
-def _minimal(sys: control.StateSpace) -> control.StateSpace:
-    """A minimal realisation that keeps the signal names (MATLAB's tolerance, see analysis.minreal)."""
-    from .analysis.algebra import minreal
-
-    return minreal(sys)

@@ -162,7 +162,8 @@ def main(filename: str | Path, **globals: Any) -> SdtModel:
     direct = model.direct_model(minimal=True)
     inverse = model.inverse_model(minimal=True)
     messages = list(result.messages)
-    removed = model.direct_model().nstates - direct.nstates
+    # SDT realises G/s with two integrators per spinning top, satdyn with rank(G): count as SDT does
+    removed = 2 * (len(model.structure.omega) + len(model.tree.spinner_body)) - direct.nstates
     if removed:
         messages.append(f"{removed} state{'s' if removed != 1 else ''} removed.")
     return SdtModel(

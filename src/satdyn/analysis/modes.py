@@ -9,13 +9,27 @@ import numpy as np
 __all__ = ["Mode", "ModesTable", "modes_table"]
 
 
+#: Eigenvalues below this times the norm of A are at 0 (a double integrator perturbed by rounding moves
+#: by about ``sqrt(eps) |A|``); real parts below :data:`REAL_RTOL` times it are 0.
+ZERO_RTOL = float(np.sqrt(np.finfo(float).eps))
+REAL_RTOL = 1e3 * float(np.finfo(float).eps)
+
+
 @dataclass(frozen=True)
 class Mode:
-    """One eigenvalue of a state matrix with its damping ratio and frequency (rad/s)."""
+    """One eigenvalue of a state matrix with its damping ratio and frequency (rad/s).
+
+    ``kind`` is ``""`` for a mode, or, for an eigenvalue at 0 (within
+    rounding), what it is: ``"gyroscopic"`` (an integrator of the gyroscopic
+    coupling, seen from states named ``*gyro*``), ``"rigid-body"`` (any other
+    integrator, e.g. of a rate or an angle) or ``"integrator"`` when the
+    model has no state names to tell.
+    """
 
     eigenvalue: complex
     damping: float
     frequency: float
+    kind: str = ""
 
 
 class ModesTable(tuple):
@@ -40,29 +54,58 @@ class ModesTable(tuple):
     def frequency(self) -> np.ndarray:
         return np.array([m.frequency for m in self])
 
+    @property
+    def kinds(self) -> list[str]:
+        """:attr:`Mode.kind` of each entry."""
+        return [m.kind for m in self]
+
     def to_dict(self) -> dict:
-        """``{"eigenvalue_real", "eigenvalue_imag", "damping", "frequency"}`` lists."""
+        """``{"eigenvalue_real", "eigenvalue_imag", "damping", "frequency", "kind"}`` lists."""
         ev = self.eigenvalues
         return {"eigenvalue_real": ev.real.tolist(), "eigenvalue_imag": ev.imag.tolist(),
-                "damping": self.damping.tolist(), "frequency": self.frequency.tolist()}
+                "damping": self.damping.tolist(), "frequency": self.frequency.tolist(), "kind": self.kinds}
 
-    def __str__(self) -> str:
-        if not self:
-            return "(no states: static gain)"
-        lines = [f"{'Eigenvalue':>26}  {'Damping':>10}  {'Frequency':>10}"]
+    def _rows(self) -> list[tuple[str, str, str, str]]:
+        rows = []
         for m in self:
             lam = m.eigenvalue
+            if m.kind:
+                rows.append(("0", "-", "0", f"{m.kind} mode at 0" if m.kind != "integrator" else "integrator at 0"))
+                continue
             if lam.imag == 0:
                 text = f"{lam.real: .2e}"
             else:
                 sign = "+" if lam.imag > 0 else "-"
                 text = f"{lam.real: .2e} {sign} {abs(lam.imag):.2e}i"
-            lines.append(f"{text:>26}  {m.damping: .2e}  {m.frequency: .2e}")
+            rows.append((text, f"{m.damping: .2e}", f"{m.frequency: .2e}", ""))
+        return rows
+
+    def __str__(self) -> str:
+        if not self:
+            return "(no states: static gain)"
+        lines = [f"{'Eigenvalue':>26}  {'Damping':>10}  {'Frequency':>10}"]
+        for text, damping, frequency, note in self._rows():
+            lines.append(f"{text:>26}  {damping:>10}  {frequency:>10}" + (f"  {note}" if note else ""))
         lines.append("(Frequencies expressed in rad/seconds)")
         return "\n".join(lines)
 
     def __repr__(self) -> str:
-        return f"<ModesTable: {len(self)} eigenvalues>"
+        if len(self) <= 12:
+            return str(self)
+        return "\n".join(str(ModesTable(self[:12])).splitlines()[:-1]
+                         + [f"... {len(self) - 12} more (print() or .to_dict() for all)",
+                            "(Frequencies expressed in rad/seconds)"])
+
+    def _repr_html_(self) -> str:
+        """A table for Jupyter."""
+        import html
+
+        if not self:
+            return "<p>(no states: static gain)</p>"
+        body = "".join(f"<tr><td>{html.escape(t)}</td><td>{d}</td><td>{f}</td><td>{html.escape(n)}</td></tr>"
+                       for t, d, f, n in self._rows())
+        return ("<table><thead><tr><th>Eigenvalue</th><th>Damping</th><th>Frequency (rad/s)</th><th></th></tr>"
+                f"</thead><tbody>{body}</tbody></table>")
 
 
 def modes_table(sys_or_a) -> ModesTable:
@@ -77,7 +120,12 @@ def modes_table(sys_or_a) -> ModesTable:
     -------
     ModesTable
         Sorted by increasing frequency; damping is ``-cos(angle(eigenvalue))``
-        as in MATLAB (so a zero eigenvalue shows damping -1).
+        as in MATLAB. Eigenvalues within rounding of 0
+        (``|lambda| <= sqrt(eps) |A|``) are listed as exactly 0 with what they
+        are (:attr:`Mode.kind`: a gyroscopic or rigid-body mode at 0, damping
+        -1 as MATLAB's ``damp`` gives it, printed "-"), and real parts within
+        rounding (``1e3 eps |A|``) of an oscillatory mode's as 0, so that the
+        signs printed are those of the physics, not of the round-off.
 
     Examples
     --------
@@ -91,13 +139,28 @@ def modes_table(sys_or_a) -> ModesTable:
     a = np.asarray(a, dtype=float)
     if a.size == 0:
         return ModesTable([])
-    eig = np.linalg.eigvals(a)
+    names = list(getattr(sys_or_a, "state_labels", []) or [])
+    eig, vec = np.linalg.eig(a)
+    scale = max(np.linalg.norm(a, 1), np.finfo(float).tiny)
+    zero = np.abs(eig) <= ZERO_RTOL * scale
+    eig = np.where(zero, 0.0, eig)
+    eig = np.where(np.abs(eig.real) <= REAL_RTOL * scale, 1j * eig.imag, eig)
+    gyro = np.array(["gyro" in n for n in names]) if len(names) == len(a) else None
+    kinds = {}
+    for k in np.flatnonzero(zero):
+        if gyro is None:
+            kinds[k] = "integrator"
+        else:
+            weight = np.abs(vec[:, k]) ** 2
+            kinds[k] = "gyroscopic" if weight[gyro].sum() > 0.5 * weight.sum() else "rigid-body"
     # eigenvalues of a real matrix come in conjugate pairs: list each pair together
-    upper = eig[eig.imag >= 0]
-    upper = upper[np.lexsort((upper.real, np.abs(upper)))]
-    ordered = []
-    for lam in upper:
-        ordered.append(lam)
+    order = np.flatnonzero(eig.imag >= 0)
+    order = order[np.lexsort((eig[order].real, np.abs(eig[order])))]
+    modes = []
+    for k in order:
+        lam = complex(eig[k])
+        damping = -lam.real / abs(lam) if lam != 0 else -1.0     # -cos(angle(lam)), exact for lam on an axis
+        modes.append(Mode(lam, float(damping) + 0.0, float(abs(lam)), kinds.get(k, "")))
         if lam.imag > 0:
-            ordered.append(np.conj(lam))
-    return ModesTable(Mode(complex(lam), float(-np.cos(np.angle(lam))), float(abs(lam))) for lam in ordered)
+            modes.append(Mode(lam.conjugate(), modes[-1].damping, modes[-1].frequency))
+    return ModesTable(modes)

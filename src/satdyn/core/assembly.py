@@ -18,8 +18,10 @@ out:
   (eq. 2.6) seen from the model's inputs, one row per mode;
 * ``G = sum_i Jw_i^T (-h_i (*z_i)) Jw_i``: the gyroscopic coupling of the
   spinning tops (eq. 2.7), kept factored as ``h_i (a_i^T b_i - b_i^T a_i)``
-  with ``a_i, b_i`` the x and y axes of the top's frame seen from the inputs,
-  which needs two integrators per top.
+  with ``a_i, b_i`` the x and y axes of the top's frame seen from the inputs
+  (two integrators per top), then refactored with exactly rank(G)
+  integrators when the tops' momenta cancel in some direction
+  (:mod:`satdyn.core.reduction`).
 
 Everything costs O(bodies x depth + modes x inputs): no state-space algebra
 on growing systems.
@@ -27,7 +29,7 @@ on growing systems.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -67,6 +69,11 @@ class StructuredModel:
     mode_body : ndarray of int, shape (nm,)
     gyro_inputs : ndarray, shape (2 ns, n)
     gyro_momentum : ndarray, shape (ns,)
+        The gyroscopic term with exactly rank(G) / 2 pairs
+        (:func:`~satdyn.core.reduction.gyroscopic_factors`): one per spinning
+        top when that is already minimal, else combinations of them.
+    gyro_body : ndarray of int, shape (ns,)
+        The spinning top of each pair, -1 for a combination.
     """
 
     point: np.ndarray
@@ -77,6 +84,7 @@ class StructuredModel:
     mode_body: np.ndarray
     gyro_inputs: np.ndarray
     gyro_momentum: np.ndarray
+    gyro_body: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
 
     @property
     def size(self) -> int:
@@ -117,6 +125,7 @@ class StructuredModel:
             mode_body=self.mode_body,
             gyro_inputs=self.gyro_inputs @ t,
             gyro_momentum=self.gyro_momentum,
+            gyro_body=self.gyro_body,
         )
 
     def at(self, point) -> StructuredModel:
@@ -297,6 +306,10 @@ def structured_model(tree: FlatTree, point, moments=None) -> StructuredModel:
                 gyro_v[..., s, :, 6 + j] = np.einsum("...ai,...i->...a", axes[..., s, :, :],
                                                      tree.joint_axis[..., j, :])
 
+    from .reduction import gyroscopic_factors
+
+    gyro, momentum, gyro_body = gyroscopic_factors(gyro, np.asarray(tree.spinner_momentum).copy(),
+                                                   np.asarray(tree.spinner_body))
     return StructuredModel(
         point=np.array(point),
         mass_matrix=k,
@@ -305,5 +318,6 @@ def structured_model(tree: FlatTree, point, moments=None) -> StructuredModel:
         zeta=tree.zeta.copy(),
         mode_body=np.asarray(tree.mode_body).copy(),
         gyro_inputs=gyro,
-        gyro_momentum=np.asarray(tree.spinner_momentum).copy(),
+        gyro_momentum=momentum,
+        gyro_body=gyro_body,
     )

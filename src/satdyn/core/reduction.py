@@ -132,7 +132,7 @@ def minimal_structure(sm: StructuredModel) -> tuple[StructuredModel, np.ndarray]
         origin.append(ids)
         omega += [sm.omega[members[0]]] * len(new)
         zeta += [sm.zeta[members[0]]] * len(new)
-        body += [sm.mode_body[members[0]]] * len(new)
+        body += [sm.mode_body[i] if i >= 0 else sm.mode_body[members[0]] for i in ids]
     new_phi = np.concatenate(rows, axis=0) if rows else np.zeros((0, sm.size))
     origin = np.concatenate(origin).astype(int)
     if len(origin) == nm:

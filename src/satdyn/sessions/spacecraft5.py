@@ -56,8 +56,9 @@ def run(output_dir: str | Path | None = None, examples_dir: str | Path | None = 
     unreduced = full
     md = minreal(unreduced)
     removed = unreduced.nstates - md.nstates
-    t.out(f"{removed} states removed.   % {full.nstates} -> {md.nstates}: one flexible mode (2 states) "
-          f"and two pairs of gyroscopic integrators")
+    t.out(f"{removed} states removed.   % {full.nstates} -> {md.nstates}: one flexible mode (2 states); the "
+          f"three wheels already have a single pair of gyroscopic integrators (rank(G) = 2: SDT's six "
+          f"integrators, two per wheel, make it remove 6 states here)")
     t.cmd("print(modes_table(Md))                                      # damp(Md)")
     t.out(modes_table(md))
     t.cmd("Mi = model.inverse_model(minimal=True)                      # mod.InverseTotalModel")
