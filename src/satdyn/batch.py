@@ -139,9 +139,7 @@ def _assign(topology: Topology, local: LocalData, loc: tuple, value: np.ndarray)
     if rest[:1] == ("anchor",) and len(rest) == 2:
         local.anchor[..., body, _index(rest[1], 3)] = value
         return
-    if rest == ("joint", "angle"):
-        if not topology.revolute[body]:
-            raise ValueError("this appendage is clamped: it has no joint angle")
+    if rest == ("joint", "angle"):   # a revolute joint's configuration or a locked joint's angle
         local.joint_angle[..., body] = value
         return
     if rest[:1] != ("body",):
@@ -347,7 +345,8 @@ class ModelBatch:
         structure = StructuredModel(point=take(s.point), mass_matrix=take(s.mass_matrix),
                                     modal_inputs=take(s.modal_inputs), omega=take(s.omega), zeta=take(s.zeta),
                                     mode_body=s.mode_body, gyro_inputs=take(s.gyro_inputs),
-                                    gyro_momentum=take(s.gyro_momentum), gyro_body=s.gyro_body)
+                                    gyro_momentum=take(s.gyro_momentum), gyro_body=s.gyro_body,
+                                    joint_stiffness=s.joint_stiffness, joint_damping=s.joint_damping)
         label = resolve_point(self.tree.topology, self._at, self.batch_shape).label
         return Model(self.spacecraft, tree, props, structure, label)
 

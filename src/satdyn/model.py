@@ -160,7 +160,9 @@ class Model:
         (``<body>_eta<k>``, ``<body>_deta<k>``); then the gyroscopic
         integrators: ``<top>_gyro_x``, ``<top>_gyro_y`` per spinning top, or
         ``gyro_<j>`` when the tops' momenta cancel in some direction and
-        fewer integrators than two per top realise G/s exactly.
+        fewer integrators than two per top realise G/s exactly; then, for a
+        joint with a spring or a damper, ``joint_angle_<appendage>`` (with a
+        spring) and ``joint_rate_<appendage>`` (rad, rad/s).
         """
         return self._state_names(self.structure, np.arange(self.structure.omega.shape[-1]))
 
@@ -184,6 +186,7 @@ class Model:
         for j, body in enumerate(sm.gyro_body):
             names += ([f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"] if body >= 0
                       else [f"gyro_{2 * j + 1}", f"gyro_{2 * j + 2}"])
+        names += [f"joint_{what}_{self._joint_ids[j]}" for j, what in sm.spring_states]
         return tuple(names)
 
     def _realisation(self, minimal: bool) -> tuple[StructuredModel, tuple[str, ...]]:

@@ -8,7 +8,7 @@ the bodies i of ``J_i^T M_i(s) J_i`` (SDT guide, eqs. 2.4, 2.14 and section 2.6
 applied recursively), where J_i maps u to the acceleration of body i. Written
 out:
 
-    M(s) = K - Phi^T diag(s^2 / (s^2 + 2 zeta w s + w^2)) Phi + G / s
+    M(s) = K - Phi^T diag(s^2 / (s^2 + 2 zeta w s + w^2)) Phi + G / s + E diag((c s + k) / s^2) E^T
 
 * ``K``: the rigid mass matrix of the whole tree (eq. 2.5 summed, flexible
   bodies included with their full rigid mass), computed by composite rigid
@@ -22,6 +22,11 @@ out:
   (two integrators per top), then refactored with exactly rank(G)
   integrators when the tops' momenta cancel in some direction
   (:mod:`satdyn.core.reduction`).
+
+* ``E diag((c s + k) / s^2) E^T``: the springs k and dampers c of the
+  revolute joints (E selects the joint channels), in parallel with the
+  actuators whose torques are the joint outputs: the actuator's torque is
+  ``M(s) ddtheta + (c s + k) theta`` with ``theta = ddtheta / s^2``.
 
 Everything costs O(bodies x depth + modes x inputs): no state-space algebra
 on growing systems.
@@ -74,6 +79,8 @@ class StructuredModel:
         top when that is already minimal, else combinations of them.
     gyro_body : ndarray of int, shape (ns,)
         The spinning top of each pair, -1 for a combination.
+    joint_stiffness, joint_damping : ndarray, shape (nj,)
+        k (N m/rad) and c (N m s/rad) of each joint (empty: all 0).
     """
 
     point: np.ndarray
@@ -85,6 +92,8 @@ class StructuredModel:
     gyro_inputs: np.ndarray
     gyro_momentum: np.ndarray
     gyro_body: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    joint_stiffness: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    joint_damping: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def size(self) -> int:
@@ -94,7 +103,22 @@ class StructuredModel:
     @property
     def n_states(self) -> int:
         """States of the (non-minimal) state-space realisation."""
-        return 2 * self.omega.shape[-1] + self.gyro_inputs.shape[-2]
+        return 2 * self.omega.shape[-1] + self.gyro_inputs.shape[-2] + len(self.spring_states)
+
+    @property
+    def spring_states(self) -> list[tuple[int, str]]:
+        """(joint, "angle" or "rate") of each state of the joint springs and dampers.
+
+        (c s + k) / s^2 needs the angle and the rate when k > 0, the rate only
+        when k = 0 < c, nothing for a free joint.
+        """
+        out = []
+        for j, (k, c) in enumerate(zip(self.joint_stiffness, self.joint_damping)):
+            if k != 0:
+                out += [(j, "angle"), (j, "rate")]
+            elif c != 0:
+                out.append((j, "rate"))
+        return out
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -126,6 +150,8 @@ class StructuredModel:
             gyro_inputs=self.gyro_inputs @ t,
             gyro_momentum=self.gyro_momentum,
             gyro_body=self.gyro_body,
+            joint_stiffness=self.joint_stiffness,
+            joint_damping=self.joint_damping,
         )
 
     def at(self, point) -> StructuredModel:
@@ -320,4 +346,6 @@ def structured_model(tree: FlatTree, point, moments=None) -> StructuredModel:
         gyro_inputs=gyro,
         gyro_momentum=momentum,
         gyro_body=gyro_body,
+        joint_stiffness=np.asarray(tree.joint_stiffness, dtype=float),
+        joint_damping=np.asarray(tree.joint_damping, dtype=float),
     )

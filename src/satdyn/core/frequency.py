@@ -2,7 +2,7 @@
 
 The direct model is (see :mod:`satdyn.core.assembly`)
 
-    M(s) = K - sum_m f_m(s) phi_m phi_m^T + G / s,   f_m(s) = s^2 / (s^2 + 2 zeta_m w_m s + w_m^2)
+    M(s) = K - sum_m f_m(s) phi_m phi_m^T + G / s + E diag((c s + k) / s^2) E^T,   f_m(s) = s^2 / (s^2 + 2 zeta_m w_m s + w_m^2)
 
 so its response over F frequencies is one matrix product of the (F x nm)
 fractions with the (nm x n^2) outer products of the modal input rows, in
@@ -35,6 +35,12 @@ def direct_response(sm: StructuredModel, s) -> np.ndarray:
     nm = sm.omega.shape[-1]
     f = s.shape[-1]
     out = np.broadcast_to(sm.mass_matrix[..., None, :, :], batch + (f, n, n)).astype(complex)
+    springs = sm.spring_states
+    if springs:
+        j = np.arange(len(sm.joint_stiffness))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            term = (sm.joint_damping * s[..., :, None] + sm.joint_stiffness) / s[..., :, None] ** 2
+        out[..., 6 + j, 6 + j] += term
     if sm.gyro_momentum.shape[-1]:
         with np.errstate(divide="ignore", invalid="ignore"):
             out += sm.gyroscopic_matrix[..., None, :, :] / s[..., :, None, None]

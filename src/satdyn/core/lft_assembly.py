@@ -119,8 +119,8 @@ class _Placed:
             for b in level:
                 p = topology.parent[b]
                 frame = constant(local.orientation[b])
-                if topology.revolute[b]:
-                    t = data.slots.get(("joint_angle", (b,)))
+                t = data.slots.get(("joint_angle", (b,)))
+                if topology.revolute[b] or t is not None or local.joint_angle[b] != 0:   # locked joints too
                     axis = local.joint_axis[b]
                     rot = _rotation(axis, t) if t is not None else constant(rotations(axis, local.joint_angle[b]))
                     frame = frame @ rot

@@ -8,7 +8,9 @@ cantilevered modes (the hybrid-cantilevered model of the guide, section
     d/dt eta   = eta_dot
     d/dt eta_dot = -w^2 eta - 2 zeta w eta_dot - Phi u
     d/dt z_i   = [a_i; b_i] u
+    d/dt theta_j = v_j,  d/dt v_j = u_j       (joints with a spring k_j or a damper c_j)
     y = (K - Phi^T Phi) u - Phi^T (w^2 eta + 2 zeta w eta_dot) + sum_i h_i (a_i^T z_ib - b_i^T z_ia)
+        + sum_j e_j (k_j theta_j + c_j v_j)
 
 The model is biproper and its feedthrough, the residual mass, is positive
 definite, so the inverse model is the exact state-space inverse
@@ -59,10 +61,22 @@ def direct_matrices(sm: StructuredModel) -> tuple[np.ndarray, np.ndarray, np.nda
         c[..., :, vel] = -np.swapaxes(phi[..., idx, :], -1, -2) * dw[..., None, idx]
         offset += 2 * k
     g = sm.gyro_inputs
-    b[..., offset:, :] = g
+    b[..., offset:offset + g.shape[-2], :] = g
     h = sm.gyro_momentum
-    c[..., :, offset::2] = -np.swapaxes(g[..., 1::2, :], -1, -2) * h[..., None, :]
-    c[..., :, offset + 1::2] = np.swapaxes(g[..., 0::2, :], -1, -2) * h[..., None, :]
+    ng = g.shape[-2]
+    c[..., :, offset:offset + ng:2] = -np.swapaxes(g[..., 1::2, :], -1, -2) * h[..., None, :]
+    c[..., :, offset + 1:offset + ng:2] = np.swapaxes(g[..., 0::2, :], -1, -2) * h[..., None, :]
+    offset += ng
+    # joint springs and dampers: d theta = v, d v = ddtheta, torque += k theta + c v
+    for i, (j, what) in enumerate(sm.spring_states):
+        x = offset + i
+        ch = 6 + j
+        if what == "angle":
+            a[..., x, x + 1] = 1.0
+            c[..., ch, x] = sm.joint_stiffness[j]
+        else:
+            b[..., x, ch] = 1.0
+            c[..., ch, x] = sm.joint_damping[j]
     return a, b, c, sm.feedthrough
 
 

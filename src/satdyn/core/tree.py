@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import gc
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -107,6 +107,9 @@ class Topology:
     mode_at_cg : ndarray of bool, shape (nm,)
         The participation factors were given at the centre of mass (L_A).
     spinner_body : ndarray of int, shape (ns,)
+    joint_stiffness, joint_damping : ndarray, shape (nj,)
+        Spring and damper of each revolute joint, in parallel with its
+        actuator (N m/rad, N m s/rad; 0 for a free joint). Not batch parameters.
     """
 
     names: tuple[str, ...]
@@ -123,6 +126,8 @@ class Topology:
     mode_body: np.ndarray
     mode_at_cg: np.ndarray
     spinner_body: np.ndarray
+    joint_stiffness: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    joint_damping: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def hub_name(self) -> str:
@@ -172,9 +177,9 @@ class LocalData:
     orientation : (nb, 3, 3)
         TM (the hub's is the identity).
     joint_axis : (nb, 3)
-        Unit joint axis in the body frame (unused for clamped bodies).
+        Unit joint axis in the body frame.
     joint_angle : (nb,)
-        Joint configuration (deg; 0 for clamped bodies).
+        Joint configuration (deg), also the locked angle of a clamped joint.
     mass : (nb,)
     cg : (nb, 3)
         Centre of mass from P in the body frame.
@@ -303,8 +308,8 @@ class _Builder:
         self.rows.append({
             "kind": kind, "name": name, "path": path, "loc": loc, "parent": parent, "depth": depth,
             "chain": list(chain), "revolute": revolute,
-            "axis": joint.axis if revolute else (0.0, 0.0, 1.0),
-            "angle": float(joint.angle) if revolute else 0.0,
+            "axis": getattr(joint, "axis", (0.0, 0.0, 1.0)),
+            "angle": float(getattr(joint, "angle", 0.0)),   # a locked (clamped) joint keeps its angle too
             "anchor": anchor, "orientation": orientation, "mass": float(mass_data.mass), "cg": mass_data.cg,
             "inertia": (i.xx, i.yy, i.zz, i.xy, i.xz, i.yz),
         })
@@ -318,7 +323,8 @@ class _Builder:
             token = None
             own = chain
             if app.joint.type == "revolute":
-                token = {"label": f"Joint: {app.name}/{self.rows[parent]['name']}", "path": path}
+                token = {"label": f"Joint: {app.name}/{self.rows[parent]['name']}", "path": path,
+                         "stiffness": float(app.joint.stiffness), "damping": float(app.joint.damping)}
                 own = (*chain, id(token))
             mass_data = body.hub if body.type == "assembly" else body
             index = self.add(body.type, app.name, path, here, parent, depth, app.joint, mass_data,
@@ -355,6 +361,8 @@ class _Builder:
             mode_at_cg=np.array([b.modes.reference == "cg" for _, b in self.modes for _ in range(b.modes.count)],
                                 dtype=bool),
             spinner_body=np.array([i for i, _ in self.spinners], dtype=int),
+            joint_stiffness=np.array([t["stiffness"] for t in self.joints], dtype=float),
+            joint_damping=np.array([t["damping"] for t in self.joints], dtype=float),
         )
         local = LocalData(
             anchor=np.array([r["anchor"] for r in rows], dtype=float).reshape(-1, 3),
@@ -411,7 +419,8 @@ def place(topology: Topology, local: LocalData) -> FlatTree:
     """Positions, rotations and mass properties of every body in R_b (vectorised)."""
     frame = np.array(np.broadcast_to(local.orientation, local.batch_shape + local.orientation.shape[-3:]))
     # (every array below has the batch shape in front, whatever the local arrays had)
-    tilted = np.flatnonzero(topology.revolute)
+    angle = local.joint_angle.reshape(-1, local.joint_angle.shape[-1])
+    tilted = np.flatnonzero(topology.revolute | np.any(angle != 0, axis=0))
     if len(tilted):
         frame[..., tilted, :, :] = local.orientation[..., tilted, :, :] @ rotations(
             local.joint_axis[..., tilted, :], local.joint_angle[..., tilted])

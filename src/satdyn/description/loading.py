@@ -43,6 +43,23 @@ def _all_field_names() -> list[str]:
 
 _FIELD_NAMES = _all_field_names()
 
+#: The keys each tagged kind of object accepts (for "unknown key" messages).
+_TAG_FIELDS = {"clamped": schema.Clamped, "revolute": schema.Revolute, "rigid": schema.RigidBody,
+               "flexible": schema.FlexibleBody, "spinner": schema.SpinningTop, "assembly": schema.Assembly}
+
+
+def _unknown_key(raw_loc: tuple, key: str) -> str:
+    """``unknown key 'x'`` with a close valid key of that object, or the keys it accepts."""
+    tag = raw_loc[-2] if len(raw_loc) >= 2 and raw_loc[-2] in _TAG_FIELDS else None
+    allowed = sorted(_TAG_FIELDS[tag].model_fields) if tag else _FIELD_NAMES
+    guess = [g for g in difflib.get_close_matches(key, allowed, n=2, cutoff=0.6) if g != key]
+    if guess:
+        return f"unknown key {key!r} (did you mean {guess[0]!r}?)"
+    if tag:
+        what = {"clamped": "a clamped joint", "revolute": "a revolute joint"}.get(tag, f"a {tag} body")
+        return f"unknown key {key!r}: {what} has the keys {', '.join(allowed)}"
+    return f"unknown key {key!r}"
+
 
 def load(path: str | Path, globals: Mapping[str, Any] | None = None, **options: Any) -> Spacecraft:
     """Read and validate a spacecraft description file.
@@ -367,8 +384,7 @@ def _from_pydantic(error: dict, data, source, node, locations) -> Problem:
         message = message[len("Value error, "):]
     if kind == "extra_forbidden":
         key = str(loc[-1]) if loc else ""
-        guess = difflib.get_close_matches(key, _FIELD_NAMES, n=1, cutoff=0.6)
-        message = f"unknown key {key!r}" + (f" (did you mean {guess[0]!r}?)" if guess else "")
+        message = _unknown_key(tuple(error["loc"]), key)
         value = None
     elif kind == "missing":
         message = "is required"

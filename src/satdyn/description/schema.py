@@ -296,16 +296,44 @@ class SpinningTop(_Frozen):
 
 
 class Clamped(_Frozen):
-    """The appendage is cantilevered to its parent."""
+    """The appendage is cantilevered to its parent: a locked joint.
+
+    A locked joint keeps its angle: ``{type: clamped, axis: [0, 1, 0], angle: 20}``
+    places the appendage as a revolute joint at 20 deg would, without the
+    joint's channel (the joint acceleration is zero).
+    """
 
     type: Literal["clamped"] = "clamped"
+    axis: Vector3 = Field(
+        default_factory=lambda: [0.0, 0.0, 1.0],
+        description="Axis of the locked angle in the appendage frame (normalised; default z_a).",
+    )
+    angle: Real = Field(default=0.0, description="Locked angle: tilt about the axis after TM (deg).")
+
+    _col = field_validator("axis", mode="before")(classmethod(lambda cls, v: _column(v)))
+
+    @field_validator("axis")
+    @classmethod
+    def _nonzero(cls, axis: list[float]) -> list[float]:
+        return _unit_axis(axis)
+
+
+def _unit_axis(axis: list[float]) -> list[float]:
+    norm = math.sqrt(sum(a * a for a in axis))
+    if norm < 1e-12:
+        raise ValueError("the joint axis must not be zero")
+    return [a / norm for a in axis]
 
 
 class Revolute(_Frozen):
     """A revolute joint at the anchor P (SDT's ``pivot=1``).
 
-    It adds a channel: input the joint acceleration, output the joint torque
-    applied by the parent on the appendage about the axis.
+    It adds a channel: input the joint acceleration, output the torque of the
+    joint's actuator, applied by the parent on the appendage about the axis.
+    A stiffness k and a damping c add the torque ``-k theta - c dtheta/dt``
+    of a spring and a damper in parallel with the actuator (a drive
+    mechanism, a hinge): the actuator's torque is then
+    ``M(s) ddtheta + (c s + k) theta``, theta measured from ``angle``.
     """
 
     type: Literal["revolute"] = "revolute"
@@ -314,16 +342,15 @@ class Revolute(_Frozen):
         description="Joint axis in the appendage frame (normalised; default z_a).",
     )
     angle: Real = Field(default=0.0, description="Joint configuration: tilt about the axis after TM (deg).")
+    stiffness: Real = Field(default=0.0, ge=0.0, description="Torsional stiffness k about the axis (N m/rad).")
+    damping: Real = Field(default=0.0, ge=0.0, description="Viscous damping c about the axis (N m s/rad).")
 
     _col = field_validator("axis", mode="before")(classmethod(lambda cls, v: _column(v)))
 
     @field_validator("axis")
     @classmethod
     def _nonzero(cls, axis: list[float]) -> list[float]:
-        norm = math.sqrt(sum(a * a for a in axis))
-        if norm < 1e-12:
-            raise ValueError("the joint axis must not be zero")
-        return [a / norm for a in axis]
+        return _unit_axis(axis)
 
 
 Joint = Annotated[Union[Clamped, Revolute], Field(discriminator="type")]
@@ -389,7 +416,7 @@ class Appendage(_Frozen):
     def frame(self) -> np.ndarray:
         """Rotation of the appendage frame in the parent frame: TM @ Rot(r, angle)."""
         tm = np.array(self.orientation)
-        if isinstance(self.joint, Revolute) and self.joint.angle != 0.0:
+        if self.joint.angle != 0.0:
             return tm @ rotation_matrix(np.array(self.joint.axis), self.joint.angle)
         return tm
 

@@ -182,6 +182,9 @@ def _point(umodel, topology, data, placed, mass_props) -> Lft:
 def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
     """The direct model's LFT at the model's reference point, and the mass properties' LFTs."""
     topology, data = symbolic_data(umodel)
+    if np.any(topology.joint_stiffness) or np.any(topology.joint_damping):
+        raise ModelError("uncertain models of joints with stiffness or damping are not supported yet: "
+                         "sample them with UncertainModel.batch, or set the joints' stiffness and damping to 0")
     placed = lft_tree(topology, data)
     props = mass_properties_lft(topology, data, placed)
     return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed), props
