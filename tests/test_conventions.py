@@ -88,3 +88,21 @@ def test_signal_names_keep_the_sign():
     mi = model.inverse_model()
     assert mi["joint_accel_Wing_minus_Y", "joint_torque_Wing_minus_Y"].ninputs == 1
     assert "Wing_minus_Y_eta1" in mi.state_labels
+
+
+# ------------------------------------------------------------------ what Jupyter shows
+def test_displays_are_short_and_readable(examples):
+    from satdyn.analysis import modes_table
+
+    model = satdyn.build_model(aocs_spacecraft())
+    html = model._repr_html_()
+    assert "total mass" in html and "Wing +Y" in html and "joint_torque_Wing_minus_Y" in html
+    assert len(html) < 5_000 and len(repr(model)) < 200
+    assert len(repr(model.structure)) < 200 and len(repr(model.tree)) < 200
+    table = modes_table(model.inverse_model())
+    assert "Eigenvalue" in repr(table) and "more (print() or .to_dict() for all)" in repr(table)
+    assert table._repr_html_().count("<tr>") == len(table) + 1
+    um = uncertain_model(examples / "Spacecraft1u.m")
+    for obj in (um, um.lft("inverse"), *um.mass_properties_lft().values(), um.parameters[0]):
+        assert len(repr(obj)) < 1_000, type(obj)
+    assert "MB_m: nominal 100" in um.lft("inverse")._repr_html_()

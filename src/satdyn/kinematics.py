@@ -52,7 +52,28 @@ def rotation_matrix(axis, angle_deg: float) -> np.ndarray:
 
     The matrix rotates vectors actively: its columns are the images of the
     frame's unit vectors, so it is the direction cosine matrix (SDT's TM) of
-    the rotated frame.
+    the rotated frame: ``v_parent = R @ v_rotated``. It is what an
+    appendage's ``orientation: {axis, angle}`` and a joint's angle produce,
+    so it also builds orientations by hand (e.g. a reaction wheel whose spin
+    axis z_a must point along a unit vector ``n``: axis ``cross(z, n)``,
+    angle ``degrees(arccos(n[2]))``).
+
+    Parameters
+    ----------
+    axis : array_like, shape (3,)
+        Rotation axis (any non-zero length; it is normalised).
+    angle_deg : float
+        Angle (deg), positive counter-clockwise about ``axis``.
+
+    Returns
+    -------
+    ndarray, shape (3, 3)
+        A proper rotation matrix.
+
+    Raises
+    ------
+    ValueError
+        For a zero axis.
 
     Examples
     --------

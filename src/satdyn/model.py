@@ -391,6 +391,26 @@ class Model:
         return (f"<Model {self.name!r}: {len(self.channels)} channels, {self.structure.n_states} states, "
                 f"at {self.point_label}>")
 
+    def _repr_html_(self) -> str:
+        """Mass properties, channels and the realisation, for Jupyter (no matrices)."""
+        import html
+
+        def vec(v):
+            return "[" + ", ".join(f"{x:.4g}" for x in v) + "]"
+
+        s = self.structure
+        rows = [("total mass", f"{self.total_mass:.6g} kg"), ("centre of mass G", vec(self.total_cg) + " m"),
+                ("inertia at G", "<br>".join(vec(r) for r in self.inertia_at_cg) + " kg m<sup>2</sup>"),
+                ("written at", f"{html.escape(self.point_label)} = {vec(self.reference_point)} m"),
+                ("states", f"{s.n_states} ({s.omega.shape[-1]} cantilevered modes, "
+                           f"{2 * s.gyro_momentum.shape[-1]} gyroscopic integrators, "
+                           f"{len(s.spring_states)} joint-spring states)")]
+        channels = "".join(f"<li>{html.escape(c)} <code>{a}</code> / <code>{f}</code></li>"
+                           for c, a, f in zip(self.channels, self.acceleration_names, self.force_names))
+        table = "".join(f"<tr><th style='text-align:left'>{k}</th><td>{v}</td></tr>" for k, v in rows)
+        return (f"<p><b>Model {html.escape(self.name)}</b></p><table>{table}</table>"
+                f"<p>Channels (SDT label, acceleration / force signal):</p><ol>{channels}</ol>")
+
 
 def channel_labels(topology) -> tuple[str, ...]:
     """SDT's channel labels (``liste_IOs``) of a tree, in model order."""

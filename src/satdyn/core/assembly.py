@@ -95,6 +95,12 @@ class StructuredModel:
     joint_stiffness: np.ndarray = field(default_factory=lambda: np.zeros(0))
     joint_damping: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
+    def __repr__(self) -> str:
+        batch = f"batch {self.batch_shape}, " if self.batch_shape else ""
+        return (f"<StructuredModel: {batch}{self.size} channels, {self.omega.shape[-1]} modes, "
+                f"{self.gyro_momentum.shape[-1]} gyroscopic pairs, {len(self.spring_states)} joint-spring states, "
+                f"{self.n_states} states>")
+
     @property
     def size(self) -> int:
         """Number of channels n (6 + joints)."""

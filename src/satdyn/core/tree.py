@@ -263,6 +263,11 @@ class FlatTree:
     zeta: np.ndarray
     spinner_momentum: np.ndarray
 
+    def __repr__(self) -> str:
+        batch = f", batch {self.batch_shape}" if self.batch_shape else ""
+        return (f"<FlatTree {self.topology.hub_name!r}: {self.topology.n_bodies} bodies, {self.topology.n_joints} "
+                f"joints, {self.topology.n_modes} modes, {self.topology.n_spinners} spinning tops{batch}>")
+
     def __getattr__(self, name):  # the topology's attributes read through the tree
         if name == "topology":
             raise AttributeError(name)

@@ -46,6 +46,13 @@ class _Uncertain:
         return [f"{p.describe()}, {self.counts[p.name]} occurrence" + ("s" if self.counts[p.name] != 1 else "")
                 for p in self.parameters]
 
+    def _repr_html_(self) -> str:
+        """A summary and the uncertainty blocks, for Jupyter."""
+        import html
+
+        rows = "".join(f"<li>{html.escape(line)}</li>" for line in self.describe())
+        return f"<p>{html.escape(repr(self))}</p><ul>{rows}</ul>"
+
     def _deltas(self, values=None, normalised=None) -> dict[str, float]:
         if values is not None and normalised is not None:
             raise ValueError("give values or normalised values, not both")
@@ -69,6 +76,11 @@ class UncertainMatrix(_Uncertain):
     @property
     def nominal(self) -> np.ndarray:
         return self.lft.d.copy()
+
+    def __repr__(self) -> str:
+        counts = ", ".join(f"{k} x{v}" for k, v in self.counts.items() if v) or "none"
+        shape = "x".join(str(n) for n in self.lft.shape)
+        return f"<UncertainMatrix {shape}: blocks {counts}; nominal {np.array2string(self.nominal, precision=4)}>"
 
     def evaluate(self, values=None, *, normalised=None) -> np.ndarray:
         """The matrix at parameter values (a mapping or an array; missing ones nominal)."""

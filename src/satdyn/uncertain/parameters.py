@@ -93,6 +93,9 @@ class Parameter:
         where = f" (in {len(self.paths)} places)" if len(self.paths) > 1 else ""
         return f"{self.spec.describe()}{unit}{where}"
 
+    def __repr__(self) -> str:
+        return f"<Parameter {self.describe()}>"
+
 
 def parameters_of(spacecraft) -> tuple[Parameter, ...]:
     """The uncertain parameters of a description, in the order they first appear."""
