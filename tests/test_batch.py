@@ -117,8 +117,16 @@ def test_bad_samples_are_named(examples):
         build_batch(sc, {"appendages[0].body.mass": [50.0, 1.0]})
     with pytest.raises(satdyn.DescriptionError, match=r"appendages\[7\]\.body\.mass: no appendage at"):
         build_batch(sc, {"appendages[7].body.mass": [1.0]})
-    with pytest.raises(satdyn.DescriptionError, match=r"clamped: it has no joint angle"):
-        build_batch(sc, {"appendages[0].joint.angle": [1.0]})
+
+
+def test_a_locked_joint_angle_is_a_batch_parameter(examples):
+    sc = satdyn.load(examples / "Spacecraft1.yaml")          # its appendages are clamped
+    batch = build_batch(sc, {"appendages[0].joint.angle": [0.0, 25.0]})
+    data = sc.model_dump()
+    data["appendages"][0]["joint"] = {"type": "clamped", "axis": [0, 0, 1], "angle": 25.0}
+    single = satdyn.build_model(satdyn.validate(data))
+    assert_allclose(batch.mass_matrix[1], single.mass_matrix, rtol=1e-12, atol=1e-9)
+    assert not np.allclose(batch.mass_matrix[0], batch.mass_matrix[1])
 
 
 @settings(max_examples=25, deadline=None)

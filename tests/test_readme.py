@@ -18,4 +18,4 @@ def test_python_control_page_runs(examples, monkeypatch, tmp_path):
     page = Path(__file__).resolve().parent.parent / "docs" / "python-control.md"
     namespace = run_python_blocks(page, examples, tmp_path, monkeypatch)
     assert namespace["removed"] == namespace["mi"].nstates - namespace["red"].nstates
-    assert namespace["step"].nstates == namespace["red"].nstates + 1
+    assert namespace["step"].nstates == namespace["red"].nstates + namespace["red"].noutputs   # one integrator per output
