@@ -182,7 +182,7 @@ def system_dict(sys) -> dict:
     Examples
     --------
     >>> import control
-    >>> loop = control.feedback(control.ss([[0.0]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"]), 2.0)
+    >>> loop = control.ss([[-2.0]], [[1.0]], [[1.0]], [[0.0]], inputs=["u"], outputs=["y"])   # a closed loop
     >>> d = system_dict(loop)
     >>> d["format"], d["A"], d["inputs"], d["outputs"]
     ('satdyn-system-1', [[-2.0]], ['u'], ['y'])

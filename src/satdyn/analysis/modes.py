@@ -85,7 +85,7 @@ class ModesTable(tuple):
             return "(no states: static gain)"
         lines = [f"{'Eigenvalue':>26}  {'Damping':>10}  {'Frequency':>10}"]
         for text, damping, frequency, note in self._rows():
-            lines.append(f"{text:>26}  {damping:>10}  {frequency:>10}" + (f"  {note}" if note else ""))
+            lines.append(f"{text:>26}  {damping:>9}  {frequency:>9}" + (f"  {note}" if note else ""))
         lines.append("(Frequencies expressed in rad/seconds)")
         return "\n".join(lines)
 
