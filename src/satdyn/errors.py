@@ -18,6 +18,10 @@ __all__ = [
     "DescriptionError",
     "MFileError",
     "ModelError",
+    "RunInterrupted",
+    "SubfileError",
+    "FEError",
+    "SettingError",
 ]
 
 
@@ -143,3 +147,61 @@ class MFileError(SatdynError, ValueError):
 class ModelError(SatdynError, ValueError):
     """A model cannot be built or transformed as asked (for instance a
     singular mass matrix seen from a joint, or an unknown reference point)."""
+
+
+class RunInterrupted(KeyboardInterrupt):
+    """A long computation stopped by Ctrl-C, with what it had finished.
+
+    A :class:`KeyboardInterrupt`, so that a caller that does not know it stops as
+    before. ``partial`` is the result of the work finished (for a Monte Carlo run,
+    a :class:`~satdyn.uncertain.montecarlo.MonteCarloResult` of the first
+    complete chunks, which a later run can resume), or None if nothing was.
+    """
+
+    def __init__(self, message: str, partial: Any = None):
+        super().__init__(message)
+        self.partial = partial
+class SubfileError(SatdynError, ValueError):
+    """A sub-file named by a description cannot be read: outside the folder tree
+    the description may read from, missing, or not a regular file.
+
+    The readers report it as a problem of the field that names the file
+    (:func:`satdyn.description.files.resolve_subfile`).
+    """
+class FEError(SatdynError, ValueError):
+    """Finite-element results cannot give modal data: a file that is not a SOL 103
+    result, a missing table, a model not clamped at its interface, modal data whose
+    residual mass is not positive definite.
+
+    The message reads ``<file>: <table>: <what is wrong>``.
+
+    Attributes
+    ----------
+    message:
+        What is wrong (and, for a missing table, the case-control line that writes it).
+    source:
+        The file, or ``None`` for a built-in model.
+    table:
+        The table of the results concerned (e.g. ``REAL EIGENVALUES``), or ``None``.
+    line:
+        1-based line of the file, when known.
+    """
+
+    def __init__(self, message: str, source: str | Path | None = None, table: str | None = None,
+                 line: int | None = None):
+        self.message = message
+        self.source = None if source is None else str(source)
+        self.table = table
+        self.line = line
+        where = self.source or ""
+        if where and line is not None:
+            where += f":{line}"
+        parts = [p for p in (where, table) if p]
+        super().__init__(": ".join([*parts, message]))
+
+    def __reduce__(self):
+        return type(self), (self.message, self.source, self.table, self.line)
+
+
+class SettingError(SatdynError, ValueError):
+    """An environment variable read by satdyn has an invalid value (e.g. ``SATDYN_BLAS_THREADS``)."""

@@ -11,18 +11,28 @@ from __future__ import annotations
 
 from functools import cached_property
 from pathlib import Path
-from typing import Sequence, Union
+from typing import TYPE_CHECKING, Sequence, Union
 
-import control
 import numpy as np
 
 from .core.assembly import MassProperties, StructuredModel, mass_properties, structured_model, subtree_moments
+from .core import realization
+from .core.frequency import singular_values
 from .core.points import resolve_point
+from .core.ports import direct_matrices, direct_response, has_ports, inverse_matrices, inverse_response, ported_model
+from .core.realization import mode_groups
 from .core.reduction import minimal_structure
-from .core.frequency import direct_response, inverse_response
-from .core.realization import direct_matrices, inverse_matrices, mode_groups
 from .core.tree import FlatTree, flatten, identifier, place
+from .description.schema import MAX_MAGNITUDE
 from .errors import ModelError
+from .threads import blas_kernel
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control (and the SciPy and matplotlib it imports) when a StateSpace is first made
+    from ._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["Model", "build_model", "Point", "RIGID_LABELS", "MAX_DENSE_STATES"]
 
@@ -38,6 +48,7 @@ _ACCEL = ("accel_x", "accel_y", "accel_z", "ang_accel_x", "ang_accel_y", "ang_ac
 _FORCE = ("force_x", "force_y", "force_z", "torque_x", "torque_y", "torque_z")
 
 
+@blas_kernel
 def build_model(spacecraft, at: Point = "G") -> Model:
     """Build the linear dynamics model of a spacecraft.
 
@@ -70,7 +81,8 @@ def build_model(spacecraft, at: Point = "G") -> Model:
     tree = place(*flatten(spacecraft))
     moments = subtree_moments(tree)
     props = mass_properties(tree, moments)
-    model = Model(spacecraft, tree, props, structured_model(tree, np.zeros(3), moments), "O")
+    structure = ported_model(tree) if has_ports(tree) else structured_model(tree, np.zeros(3), moments)
+    model = Model(spacecraft, tree, props, structure, "O")
     model._check_definite()
     return model.at(at)
 
@@ -168,6 +180,17 @@ class Model:
 
     def _state_names(self, sm: StructuredModel, origin: np.ndarray) -> tuple[str, ...]:
         ids = _unique_ids([identifier(p.split("/", 1)[-1]) for p in self.tree.paths])
+        if has_ports(self.tree):  # a flexible tree with ports: two integrators per top, internal channels
+            names = []
+            structured = getattr(self.structure, "extended", self.structure)
+            for body, idx in mode_groups(structured):
+                names += [f"{ids[body]}_eta{k + 1}" for k in range(len(idx))]
+                names += [f"{ids[body]}_deta{k + 1}" for k in range(len(idx))]
+            for body in self.tree.spinner_body:
+                names += [f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"]
+            internal = [identifier(label) for label in getattr(self.structure, "internal_labels", ())]
+            names += [f"q_{i}" for i in internal] + [f"dq_{i}" for i in internal]
+            return tuple(names)
         number = {}  # original mode -> its rank k within its body
         for body, idx in mode_groups(self.structure):
             number.update({int(m): k + 1 for k, m in enumerate(idx)})
@@ -197,6 +220,7 @@ class Model:
         return sm, self._state_names(sm, origin)
 
     # ---------------------------------------------------------- models
+    @blas_kernel
     def direct_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
         """The direct dynamics model: accelerations at the reference point -> forces.
 
@@ -216,24 +240,72 @@ class Model:
             no limit). Large models answer :meth:`frequency_response`, :meth:`evalfr`
             and :meth:`singular_values` without one.
         """
-        sm, states = self._realisation(minimal)
-        self._check_dense(max_states, sm.n_states)
-        return control.ss(*direct_matrices(sm), inputs=list(self.acceleration_names),
-                          outputs=list(self.force_names), states=list(states) or None,
-                          name=f"{identifier(self.name)}_direct")
+        if minimal and not has_ports(self.tree):
+            sm, states = self._realisation(True)
+            self._check_dense(max_states, sm.n_states)
+            return control.ss(*realization.direct_matrices(sm), inputs=list(self.acceleration_names),
+                              outputs=list(self.force_names), states=list(states) or None,
+                              name=f"{identifier(self.name)}_direct")
+        self._check_dense(max_states, self.structure.n_states)
+        sys = control.ss(*self._dense_matrices("direct"), inputs=list(self.acceleration_names),
+                         outputs=list(self.force_names), states=list(self.state_names) or None,
+                         name=f"{identifier(self.name)}_direct")
+        return _minimal(sys) if minimal else sys
 
-    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES) -> control.StateSpace:
+    @blas_kernel
+    def inverse_model(self, minimal: bool = False, max_states: int | None = MAX_DENSE_STATES, *,
+                      points: Sequence = (), attitude: bool = False) -> control.StateSpace:
         """The inverse dynamics model: forces at the reference point -> accelerations.
 
         The exact inverse of :meth:`direct_model` (SDT's ``InverseTotalModel``),
         with the same states. Its poles are the modes of the free-floating
         spacecraft.
+
+        Parameters
+        ----------
+        points : sequence, optional
+            Extra outputs: the linear and angular accelerations (R_b) of points, each a port of a
+            flexible body (``"Mast/tip"``), a body's name (its anchor) or ``(body, [x, y, z])`` (a
+            point of a rigid body, in its frame from its anchor); labelled ``Trans. X <point>`` ...
+            ``Rot. Z <point>`` (see :mod:`satdyn.outputs`).
+        attitude : bool, optional
+            Add the hub's rate and small-angle attitude (``Rate X <hub>``, ``Angle X <hub>``),
+            the integrals of its angular acceleration.
         """
-        sm, states = self._realisation(minimal)
-        self._check_dense(max_states, sm.n_states)
-        return control.ss(*inverse_matrices(sm), inputs=list(self.force_names),
-                          outputs=list(self.acceleration_names), states=list(states) or None,
-                          name=f"{identifier(self.name)}_inverse")
+        if points or attitude:
+            self._check_dense(max_states, self.structure.n_states)
+            from .outputs import inverse_with_outputs
+
+            sys = inverse_with_outputs(self, points, attitude)
+            if minimal:
+                labels, sys = sys.output_labels_sdt, _minimal(sys)
+                sys.output_labels_sdt = labels
+            return sys
+        if minimal and not has_ports(self.tree):
+            sm, states = self._realisation(True)
+            self._check_dense(max_states, sm.n_states)
+            return control.ss(*realization.inverse_matrices(sm), inputs=list(self.force_names),
+                              outputs=list(self.acceleration_names), states=list(states) or None,
+                              name=f"{identifier(self.name)}_inverse")
+        self._check_dense(max_states, self.structure.n_states)
+        sys = control.ss(*self._dense_matrices("inverse"), inputs=list(self.force_names),
+                         outputs=list(self.acceleration_names), states=list(self.state_names) or None,
+                         name=f"{identifier(self.name)}_inverse")
+        return _minimal(sys) if minimal else sys
+
+    @cached_property
+    def _io(self) -> tuple[np.ndarray, np.ndarray]:
+        """The direct model's (B, C), shared by the dense direct and inverse models (states x channels)."""
+        return realization.io_matrices(self.structure)
+
+    def _dense_matrices(self, model: str) -> tuple[np.ndarray, ...]:
+        """(A, B, C, D) of the direct or inverse model; without ports, B and C are built once for both."""
+        sm = self.structure
+        if has_ports(self.tree):
+            return direct_matrices(sm) if model == "direct" else inverse_matrices(sm)
+        if model == "direct":
+            return (realization.state_matrix(sm), *self._io, sm.feedthrough)
+        return realization.inverse_matrices(sm, self._io)
 
     def _check_dense(self, max_states: int | None, nx: int) -> None:
         if max_states is None or nx <= max_states:
@@ -245,7 +317,16 @@ class Model:
             f"which work on the structured form (model.structure), or pass max_states=None to build it anyway"
         )
 
-    # ---------------------------------------------------------- frequency responses and poles
+    # ---------------------------------------------------------- frequency responses
+    def point_response(self, omega, points: Sequence) -> np.ndarray:
+        """Accelerations of points (see :meth:`inverse_model`) per unit force at the reference point.
+
+        Returns an array (6 x len(points), channels, len(omega)), from the structured form.
+        """
+        from .outputs import point_response
+
+        return point_response(self, omega, points)
+
     def frequency_response(self, omega, model: str = "inverse") -> control.FrequencyResponseData:
         """Frequency response of the direct or inverse model, computed on the structured form.
 
@@ -365,7 +446,11 @@ class Model:
             return self.hub_cg
         if ref.kind == "anchor":
             return self.tree.anchor[ref.body].copy()
-        return ref.coordinates.copy()
+        p = ref.coordinates
+        if np.abs(p).max() > MAX_MAGNITUDE:
+            raise ModelError(f"a reference point is outside the numeric domain (coordinates up to "
+                             f"{MAX_MAGNITUDE:g} m); got [{', '.join(f'{v:.6g}' for v in p.ravel())}]")
+        return p.reshape(3).copy()
 
     def at(self, at: Point) -> Model:
         """The same model written at another point (eq. 2.1): a new :class:`Model`."""
@@ -417,6 +502,7 @@ def channel_labels(topology) -> tuple[str, ...]:
     return tuple(f"{label} {topology.hub_name}" for label in RIGID_LABELS) + topology.joint_labels
 
 
+@blas_kernel
 def _response(structure: StructuredModel, s, model: str) -> np.ndarray:
     """The model at complex frequencies ``s`` (F,) or (*batch, F): shape (*batch, F, n, n)."""
     s = np.atleast_1d(np.asarray(s, dtype=complex))
@@ -429,12 +515,13 @@ def _response(structure: StructuredModel, s, model: str) -> np.ndarray:
     raise ValueError(f"model must be 'inverse' or 'direct'; got {model!r}")
 
 
+@blas_kernel
 def _singular_values(structure: StructuredModel, omega, model: str) -> np.ndarray:
     """Singular values (..., F, n), largest first; the inverse model's are 1/sigma of the direct one's."""
     s = 1j * np.asarray(omega, dtype=float)
     if model == "inverse":
-        return 1.0 / np.linalg.svd(_response(structure, s, "direct"), compute_uv=False)[..., ::-1]
-    return np.linalg.svd(_response(structure, s, model), compute_uv=False)
+        return 1.0 / singular_values(_response(structure, s, "direct"))[..., ::-1]
+    return singular_values(_response(structure, s, model))
 
 
 def _unique_ids(ids: list[str]) -> tuple[str, ...]:
@@ -448,3 +535,10 @@ def _unique_ids(ids: list[str]) -> tuple[str, ...]:
             seen[i] = 1
             out.append(i)
     return tuple(out)
+
+
+def _minimal(sys: control.StateSpace) -> control.StateSpace:
+    """A minimal realisation that keeps the signal names (MATLAB's tolerance, see analysis.minreal)."""
+    from .analysis.algebra import minreal
+
+    return minreal(sys)

@@ -28,6 +28,8 @@ from pydantic import (
     BaseModel,
     ConfigDict,
     Field,
+    PrivateAttr,
+    ValidationInfo,
     field_validator,
     model_validator,
 )
@@ -35,6 +37,7 @@ from pydantic import (
 from ..core.assembly import rigid_mass_matrix
 from ..core.checks import TOLERANCE, inertia_message, residual_mass_eigenvalue
 from ..kinematics import rotation_matrix, skew
+from .physics import deferred
 
 __all__ = [
     "Inertia",
@@ -42,6 +45,7 @@ __all__ = [
     "RigidBody",
     "Modes",
     "FlexibleBody",
+    "Port",
     "SpinningTop",
     "Assembly",
     "Clamped",
@@ -53,9 +57,14 @@ __all__ = [
 ]
 
 
-Real = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+#: The numeric domain: every number of a description is finite and at most this in
+#: magnitude (SI units), so that the products the models are made of stay finite
+#: (a mass times a squared distance, a squared frequency times a mass ...).
+MAX_MAGNITUDE = 1e12
+# strict: true and false (YAML, Python) and numbers written as text are not numbers
+Real = Annotated[float, Field(strict=True, allow_inf_nan=False, ge=-MAX_MAGNITUDE, le=MAX_MAGNITUDE)]
+Positive = Annotated[float, Field(strict=True, gt=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(strict=True, ge=0, le=MAX_MAGNITUDE, allow_inf_nan=False)]
 Vector3 = Annotated[list[Real], Field(min_length=3, max_length=3)]
 Name = Annotated[str, Field(min_length=1)]
 
@@ -65,14 +74,18 @@ class _Frozen(BaseModel):
 
 
 # uncertain.py builds on _Frozen and Real above; Spacecraft below refers to its UncertainReal
-from .uncertain import UncertainReal, format_path, path_problems  # noqa: E402
+from .uncertain import UncertainReal, format_path, path_problems, spread_damping  # noqa: E402
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
 
 
 def _column(value: Any) -> Any:
     """Accept a 3x1 column written as nested lists (as SDT's ``[x; y; z]``)."""
     if isinstance(value, np.ndarray):
         value = value.tolist()
-    if isinstance(value, (list, tuple)) and value and all(
+    if isinstance(value, (list, tuple)) and value and isinstance(value[0], (list, tuple)) and all(
         isinstance(v, (list, tuple)) and len(v) == 1 for v in value
     ):
         return [v[0] for v in value]
@@ -116,8 +129,9 @@ class Inertia(_Frozen):
         return value
 
     @model_validator(mode="after")
-    def _physical(self) -> Inertia:
-        check_inertia(self.matrix)
+    def _physical(self, info: ValidationInfo) -> Inertia:
+        if not deferred(info):
+            check_inertia(self.matrix)
         return self
 
     @property
@@ -172,6 +186,18 @@ class Modes(_Frozen):
     L_P = L_A tau_AP. Its columns are the translations then the rotations
     (sqrt(kg), sqrt(kg) m). Any number of modes N >= 1 (truncated modal data
     are normal).
+
+    The frequencies are given in rad/s (``frequencies``) or in Hz
+    (``frequencies_hz``, as finite-element reports give them), not both; the
+    validated object holds them in rad/s. ``damping`` is one ratio per mode, or
+    one number for all the modes.
+
+    Examples
+    --------
+    >>> m = Modes(participation=[[0, 0, 1.0, 0, 0, 0], [0, 1.0, 0, 0, 0, 0]],
+    ...           frequencies_hz=[1.0, 2.5], damping=0.005)
+    >>> [round(w, 4) for w in m.frequencies], m.damping
+    ([6.2832, 15.708], [0.005, 0.005])
     """
 
     participation: list[Annotated[list[Real], Field(min_length=6, max_length=6)]] = Field(
@@ -180,15 +206,48 @@ class Modes(_Frozen):
     reference: Literal["anchor", "cg"] = Field(
         default="anchor", description="Point the participation factors are given at."
     )
-    frequencies: list[Positive] = Field(description="Angular frequencies of the cantilevered modes (rad/s).")
-    damping: list[NonNegative] = Field(description="Damping ratios of the modes.")
+    frequencies: list[Positive] | None = Field(
+        default=None, description="Angular frequencies of the cantilevered modes (rad/s).")
+    frequencies_hz: list[Positive] | None = Field(
+        default=None, exclude=True, repr=False,
+        description="The frequencies in Hz instead (input only: converted to ``frequencies``, 2 pi f).")
+    damping: list[NonNegative] = Field(description="Damping ratios of the modes (one number: all the modes).")
+
+    @model_validator(mode="before")
+    @classmethod
+    def _one_damping(cls, value: Any) -> Any:
+        # a single valid ratio for all the modes; an invalid one is reported by _scalar_damping
+        if isinstance(value, dict):
+            d, rows = value.get("damping"), value.get("participation")
+            if _is_number(d) and math.isfinite(d) and d >= 0 and isinstance(rows, (list, tuple)) and rows:
+                return {**value, "damping": [float(d)] * len(rows)}
+        return value
+
+    @field_validator("damping", mode="before")
+    @classmethod
+    def _scalar_damping(cls, value: Any) -> Any:
+        if _is_number(value):
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError("a damping ratio must be finite and >= 0 (one for all the modes, or one per mode)")
+            return [value]  # participation is invalid: its own error is reported
+        return value
 
     @model_validator(mode="after")
     def _lengths(self) -> Modes:
+        if self.frequencies is not None and self.frequencies_hz is not None:
+            raise ValueError("give the frequencies in rad/s ('frequencies') or in Hz ('frequencies_hz'), "
+                             "not both")
+        if self.frequencies_hz is not None:
+            # the validated form has one unit: frozen, so set the field directly
+            self.__dict__["frequencies"] = [2.0 * math.pi * f for f in self.frequencies_hz]
+            self.__dict__["frequencies_hz"] = None
+        elif self.frequencies is None:
+            raise ValueError("frequencies is required (rad/s; or frequencies_hz in Hz)")
         n = len(self.participation)
         problems = []
         if len(self.frequencies) != n:
-            problems.append(f"frequencies has {len(self.frequencies)} entries for {n} modes")
+            given = "frequencies_hz" if "frequencies_hz" in self.model_fields_set else "frequencies"
+            problems.append(f"{given} has {len(self.frequencies)} entries for {n} modes")
         if len(self.damping) != n:
             problems.append(f"damping has {len(self.damping)} entries for {n} modes")
         if problems:
@@ -213,8 +272,42 @@ def _no_children(kind: str):
     return model_validator(mode="before")(check)
 
 
+class Port(_Frozen):
+    """A point C of a flexible body where appendages are attached or outputs are read.
+
+    ``shapes`` is the 6 x N matrix of the motions of C per unit modal
+    coordinate of the body's cantilevered modes (clamped at P): rows are the
+    translations (m) then the rotations (rad) of C in the body frame, columns
+    the N modes, for modes normalised to unit modal mass (the normalisation of
+    the participation factors). See docs/flexible-trees.md.
+    """
+
+    name: Name = Field(description="Name of the port (appendages name it; outputs are labelled by it).")
+    point: Vector3 = Field(description="The point C in the body frame, from the anchor P (m).")
+    shapes: Annotated[list[list[Real]], Field(min_length=6, max_length=6)] = Field(
+        description="6 x N motions of C per unit modal coordinate, in the body frame (m, rad).")
+    flexibility: Annotated[list[Vector3 | Annotated[list[Real], Field(min_length=6, max_length=6)]],
+                           Field(min_length=6, max_length=6)] | None = Field(
+        default=None,
+        description="Static flexibility of the body clamped at P, at C (6 x 6, body frame: displacement and "
+                    "rotation of C per unit force and torque at C; m/N, rad/(N m)). When given, the residual "
+                    "flexibility of the modes left out is added, so that the statics at C are exact.")
+
+    _col = field_validator("point", mode="before")(classmethod(lambda cls, v: _column(v)))
+
+    @property
+    def shape_matrix(self) -> np.ndarray:
+        """Psi_C (6 x N)."""
+        return np.array(self.shapes, dtype=float)
+
+
 class FlexibleBody(_Frozen):
-    """A flexible appendage: rigid mass properties plus cantilevered modes (eq. 2.6)."""
+    """A flexible appendage: rigid mass properties plus cantilevered modes (eq. 2.6).
+
+    With ``ports`` (points C whose motions per mode are given), it may carry
+    appendages attached at its ports (the two-port model of
+    docs/flexible-trees.md).
+    """
 
     type: Literal["flexible"] = "flexible"
     mass: Positive = Field(description="Mass (kg).")
@@ -224,20 +317,31 @@ class FlexibleBody(_Frozen):
     )
     inertia: Inertia = Field(description="Inertia at the centre of mass, in the appendage frame (kg m^2).")
     modes: Modes
+    ports: list[Port] = Field(default_factory=list, description="Points C of the body with their mode shapes.")
+    appendages: list[Appendage] = Field(
+        default_factory=list, description="Appendages attached at ports (each names its port).")
 
     _col = field_validator("cg", mode="before")(classmethod(lambda cls, v: _column(v)))
-    _leaf = _no_children("flexible")
+    _unique = field_validator("appendages")(classmethod(lambda cls, v: _unique_names(v)))
 
     @model_validator(mode="after")
-    def _residual_mass(self) -> FlexibleBody:
-        smallest, scale = residual_mass_eigenvalue(self.mass, np.array(self.cg), self.inertia.matrix,
-                                                   self.participation_at_anchor())
-        if smallest <= TOLERANCE * scale:
-            raise ValueError(
-                "modal data are inconsistent with the body's mass: the residual mass "
-                f"D_P - L_P^T L_P must be positive definite; smallest eigenvalue {smallest:.6g} "
-                "(check the participation factors, their reference point and the mass)"
-            )
+    def _residual_mass(self, info: ValidationInfo) -> FlexibleBody:
+        if not deferred(info):  # else checked for all bodies at once (description.physics)
+            smallest, scale = residual_mass_eigenvalue(self.mass, np.array(self.cg), self.inertia.matrix,
+                                                       self.participation_at_anchor())
+            if smallest <= TOLERANCE * scale:
+                raise ValueError(
+                    "modal data are inconsistent with the body's mass: the residual mass "
+                    f"D_P - L_P^T L_P must be positive definite; smallest eigenvalue {smallest:.6g} "
+                    "(check the participation factors, their reference point and the mass)"
+                )
+        if not self.ports and not self.appendages:
+            return self
+        from .ports import port_problems
+
+        problems = port_problems(self)
+        if problems:
+            raise ValueError("; ".join(problems))
         return self
 
     def rigid_mass_at_anchor(self) -> np.ndarray:
@@ -271,9 +375,25 @@ class SpinningTop(_Frozen):
     spin_rate: Real = Field(description="Spin rate Omega about z_a relative to the carrier (rad/s).")
     spin_inertia: Positive = Field(description="Principal inertia I_w about the spin axis (kg m^2).")
     radial_inertia: Positive = Field(description="Radial inertia I_r (kg m^2).")
+    spin_axis: Vector3 | None = Field(
+        default=None, exclude=True, repr=False,
+        description="Spin axis in the appendage frame, instead of an orientation whose z_a is the axis "
+                    "(input only: the appendage folds it into its orientation).")
 
-    _col = field_validator("cg", mode="before")(classmethod(lambda cls, v: _column(v)))
+    _col = field_validator("cg", "spin_axis", mode="before")(classmethod(lambda cls, v: _column(v)))
     _leaf = _no_children("spinning")
+    #: Set when ``cg`` was rotated into the frame of a ``spin_axis`` (its components are not the ones given).
+    _cg_rotated: bool = PrivateAttr(default=False)
+
+    @field_validator("spin_axis")
+    @classmethod
+    def _unit_axis(cls, axis: list[float] | None) -> list[float] | None:
+        if axis is None:
+            return None
+        norm = math.sqrt(sum(a * a for a in axis))
+        if norm < 1e-12:
+            raise ValueError("the spin axis must not be zero")
+        return [a / norm for a in axis]
 
     @model_validator(mode="after")
     def _realisable(self) -> SpinningTop:
@@ -356,6 +476,15 @@ class Revolute(_Frozen):
 Joint = Annotated[Union[Clamped, Revolute], Field(discriminator="type")]
 
 
+def _z_onto(axis: np.ndarray) -> np.ndarray:
+    """The smallest rotation taking z = [0, 0, 1] onto the unit vector ``axis`` (a half turn about x if -z)."""
+    cos = float(axis[2])
+    if cos < -1.0 + 1e-12:
+        return np.diag([1.0, -1.0, -1.0])
+    k = skew(np.cross([0.0, 0.0, 1.0], axis))  # Rodrigues with sin * k_unit = k
+    return np.eye(3) + k + (k @ k) / (1.0 + cos)
+
+
 def _orientation(value: Any) -> Any:
     """Turn ``{axis, angle}``, ``{dcm}`` or a bare 3x3 matrix into a 3x3 list."""
     if value is None:
@@ -388,7 +517,12 @@ class Appendage(_Frozen):
     """An appendage: where and how it is attached, and what it is."""
 
     name: Name = Field(description="Name used in the channel labels (SA{i}.Name).")
-    anchor: Vector3 = Field(description="Anchoring point P in the parent frame, from the parent's origin (m).")
+    anchor: Vector3 | None = Field(
+        default=None, description="Anchoring point P in the parent frame, from the parent's origin (m); "
+                                  "omitted for an appendage attached at a port of a flexible body.")
+    port: Name | None = Field(
+        default=None, description="The port of the parent flexible body the appendage is attached at "
+                                  "(its anchor is then the port's point).")
     orientation: Annotated[list[Vector3], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]],
         description="TM: direction cosine matrix whose columns are x_a, y_a, z_a in the parent frame.",
@@ -399,9 +533,20 @@ class Appendage(_Frozen):
     _col = field_validator("anchor", mode="before")(classmethod(lambda cls, v: _column(v)))
     _ori = field_validator("orientation", mode="before")(classmethod(lambda cls, v: _orientation(v)))
 
+    @model_validator(mode="after")
+    def _anchor_or_port(self) -> Appendage:
+        if self.anchor is None and self.port is None:
+            raise ValueError("anchor: field required (the anchoring point P in the parent frame, m)")
+        if self.anchor is not None and self.port is not None:
+            raise ValueError(f"give either anchor or port, not both (the anchor of an appendage on port "
+                             f"{self.port!r} is the port's point)")
+        return self
+
     @field_validator("orientation")
     @classmethod
-    def _rotation(cls, rows: list[list[float]]) -> list[list[float]]:
+    def _rotation(cls, rows: list[list[float]], info: ValidationInfo) -> list[list[float]]:
+        if deferred(info):
+            return rows
         m = np.array(rows)
         err = np.abs(m.T @ m - np.eye(3)).max()
         if err > 1e-6:
@@ -411,6 +556,27 @@ class Appendage(_Frozen):
         if np.linalg.det(m) < 0:
             raise ValueError("orientation must be a proper rotation (det = +1), not a reflection")
         return rows
+
+    @model_validator(mode="after")
+    def _fold_spin_axis(self) -> Appendage:
+        """A spinning top's ``spin_axis`` becomes the orientation: z_a on the axis, the same physics.
+
+        The spinner's frame is the appendage frame turned by R, the smallest rotation
+        taking z onto the axis: TM' = TM R, a revolute axis r' = R^T r (so that
+        TM' Rot(r', angle) = TM Rot(r, angle) R) and the centre of mass cg' = R^T cg.
+        """
+        body = self.body
+        if not isinstance(body, SpinningTop) or body.spin_axis is None:
+            return self
+        rot = _z_onto(np.array(body.spin_axis))
+        folded = body.model_copy(update={"cg": (rot.T @ np.array(body.cg)).tolist(), "spin_axis": None})
+        folded._cg_rotated = bool(np.any(np.array(body.cg) != 0.0))
+        self.__dict__["orientation"] = (np.array(self.orientation) @ rot).tolist()
+        self.__dict__["body"] = folded
+        if isinstance(self.joint, Revolute):
+            self.__dict__["joint"] = self.joint.model_copy(
+                update={"axis": (rot.T @ np.array(self.joint.axis)).tolist()})
+        return self
 
     @property
     def frame(self) -> np.ndarray:
@@ -432,9 +598,19 @@ class Assembly(_Frozen):
     appendages: list[Appendage] = Field(default_factory=list)
 
     _unique = field_validator("appendages")(classmethod(lambda cls, v: _unique_names(v)))
+    _ports = model_validator(mode="after")(lambda self: _no_ports(self))
 
 
 Body = Annotated[Union[RigidBody, FlexibleBody, SpinningTop, Assembly], Field(discriminator="type")]
+
+
+def _no_ports(owner):
+    from .ports import misplaced_ports
+
+    problems = misplaced_ports(owner.appendages)
+    if problems:
+        raise ValueError("; ".join(problems))
+    return owner
 
 
 def _unique_names(appendages: list[Appendage]) -> list[Appendage]:
@@ -474,7 +650,9 @@ class Spacecraft(_Frozen):
 
     @model_validator(mode="after")
     def _uncertain_paths(self) -> Spacecraft:
+        _no_ports(self)
         if self.uncertain:
+            self.__dict__["uncertain"] = spread_damping(self, self.uncertain)
             problems = path_problems(self, self.uncertain)
             if problems:
                 raise ValueError("; ".join(f"{format_path(loc) or 'uncertain'}: {message}"
@@ -483,5 +661,6 @@ class Spacecraft(_Frozen):
 
 
 Appendage.model_rebuild()
+FlexibleBody.model_rebuild()
 Assembly.model_rebuild()
 Spacecraft.model_rebuild()

@@ -22,6 +22,7 @@ and the parameters in ``Spacecraft.uncertain``, a mapping from field path to
 from __future__ import annotations
 
 import re
+from itertools import chain
 from typing import Any
 
 from pydantic import Field, field_validator, model_validator
@@ -29,7 +30,7 @@ from pydantic import Field, field_validator, model_validator
 from .schema import Real, _Frozen
 
 __all__ = ["UncertainReal", "extract_uncertain", "inline_uncertain", "path_problems", "parse_path",
-           "format_path"]
+           "format_path", "spread_damping"]
 
 _NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 _TOKEN = re.compile(r"([A-Za-z_][A-Za-z_0-9]*)|\[(\d+)\]")
@@ -154,17 +155,56 @@ def extract_uncertain(data: Any, loc: tuple = ()) -> tuple[Any, dict[tuple, Any]
     """
     found: dict[tuple, Any] = {}
 
+    # One pass over the data that copies only the containers holding an uncertain number (the rest is
+    # returned as given): a description of 10,000 appendages is a million numbers, mostly in lists of
+    # plain numbers, which the set of their types skips at C speed without a call per list.
+    def plain(v) -> bool:
+        kind = type(v)
+        if kind in _LEAVES:
+            return True
+        if kind is not list:
+            return False
+        kinds = set(map(type, v))
+        return kinds <= _LEAVES or (kinds == _LIST and set(map(type, chain.from_iterable(v))) <= _LEAVES)
+
     def walk(value, here):
-        if _is_spec(value):
+        kind = type(value)
+        if kind is dict or (kind is not list and isinstance(value, dict)):
+            if "nominal" in value and value is not data:  # the description itself is not a number
+                found[here] = value
+                return value["nominal"]
+            copy = None if kind is dict else dict(value)
+            for k, v in value.items():
+                if plain(v) or (here == () and k == "uncertain"):
+                    continue
+                new = walk(v, (*here, k))
+                if new is not v:
+                    if copy is None:
+                        copy = dict(value)
+                    copy[k] = new
+            return value if copy is None else copy
+        if kind is list or isinstance(value, list):
+            copy = None if kind is list else list(value)
+            for i, v in enumerate(value):
+                if plain(v):
+                    continue
+                new = walk(v, (*here, i))
+                if new is not v:
+                    if copy is None:
+                        copy = list(value)
+                    copy[i] = new
+            return value if copy is None else copy
+        if isinstance(value, UncertainReal):
             found[here] = value
-            return value.nominal if isinstance(value, UncertainReal) else value["nominal"]
-        if isinstance(value, dict):
-            return {k: (v if here == () and k == "uncertain" else walk(v, (*here, k))) for k, v in value.items()}
-        if isinstance(value, list):
-            return [walk(v, (*here, i)) for i, v in enumerate(value)]
+            return value.nominal
         return value
 
     return walk(data, loc), found
+
+
+#: Types of the values that cannot hold an uncertain number.
+_LEAVES = frozenset({float, int, str, bool, type(None)})
+_LIST = {list}
 
 
 def inline_uncertain(data: Any, uncertain: dict[str, UncertainReal], prefix: tuple = ()) -> Any:
@@ -178,16 +218,44 @@ def inline_uncertain(data: Any, uncertain: dict[str, UncertainReal], prefix: tup
     return data
 
 
+def spread_damping(spacecraft, uncertain: dict[str, UncertainReal]) -> dict[str, UncertainReal]:
+    """One uncertain damping ratio written for all the modes (``damping: {nominal: ...}``) becomes the
+    same parameter at each mode's ``damping[i]``."""
+    if not any(path.endswith("modes.damping") for path in uncertain):
+        return uncertain
+    out: dict[str, UncertainReal] = {}
+    for path, spec in uncertain.items():
+        target = _target(spacecraft, parse_path(path)) if path.endswith("modes.damping") else None
+        if isinstance(target, list):
+            out.update({f"{path}[{i}]": spec for i in range(len(target))})
+        else:
+            out[path] = spec
+    return out
+
+
+def _target(obj, loc: tuple):
+    try:
+        for part in loc:
+            obj = obj[part] if isinstance(part, int) else getattr(obj, part)
+    except (AttributeError, IndexError, TypeError):
+        return None
+    return obj
+
+
 _FORBIDDEN = {"orientation": "orientations are not parameters: make a revolute joint's angle uncertain instead",
               "axis": "joint axes are not parameters", "reference": "not a number", "name": "not a number",
-              "type": "not a number", "file": "not a number"}
+              "type": "not a number", "file": "not a number",
+              "frequencies_hz": "uncertain frequencies are given in rad/s: write them under 'frequencies'",
+              "spin_axis": "spin axes are not parameters"}
 
 
 def path_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple[tuple, str, Any]]:
     """What is wrong with the uncertain parameters of a validated description.
 
     Returns ``(location, message, value)`` triples: a path that names no
-    number of the description, a rotation, or one name defined two ways.
+    number of the description, a rotation, a nominal value that is not the
+    number at its path, one name defined two ways, and, when all paths are
+    sound, a box of ranges that leaves the physical domain (:mod:`.box`).
     """
     problems: list[tuple[tuple, str, Any]] = []
     seen: dict[str, UncertainReal] = {}
@@ -201,13 +269,28 @@ def path_problems(spacecraft, uncertain: dict[str, UncertainReal]) -> list[tuple
         if message:
             problems.append((loc, message, None))
             continue
+        value = _leaf_value(spacecraft, loc)
+        if abs(value - spec.nominal) > 1e-12 * max(abs(value), abs(spec.nominal), 1e-300):
+            problems.append((loc, f"the nominal value of {spec.name!r} ({spec.nominal:.6g}) differs from the "
+                                  f"number at this path ({value:.6g}): give one value", None))
         if loc[-2:] == ("joint", "angle") and not -360.0 < spec.low <= spec.high < 360.0:
             problems.append((loc, "an uncertain angle must stay within (-360, 360) deg", [spec.low, spec.high]))
         first = seen.setdefault(spec.name, spec)
         if first != spec:
             problems.append((loc, f"parameter {spec.name!r} is defined differently elsewhere "
                                   f"({first.describe()} against {spec.describe()})", None))
+    if not problems:
+        from .box import box_problems
+
+        problems += box_problems(spacecraft, uncertain)
     return problems
+
+
+def _leaf_value(spacecraft, loc: tuple) -> float:
+    obj = spacecraft
+    for part in loc:
+        obj = obj[part] if isinstance(part, int) else getattr(obj, part)
+    return float(obj)
 
 
 def _leaf_problem(spacecraft, loc: tuple) -> str | None:
@@ -219,6 +302,9 @@ def _leaf_problem(spacecraft, loc: tuple) -> str | None:
             if isinstance(part, int):
                 obj = obj[part]
             elif hasattr(type(obj), "model_fields") and part in type(obj).model_fields:
+                if part == "cg" and getattr(obj, "_cg_rotated", False):
+                    return ("the centre of mass of a spinning top given with a spin_axis is turned into the "
+                            "spinner's frame, so its components cannot be uncertain: give the orientation instead")
                 obj = getattr(obj, part)
             else:
                 return f"names no field of the description ({part!r} is unknown here)"

@@ -14,8 +14,8 @@ by the structured reduction of :meth:`satdyn.core.lft.Lft.reduced`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from ..batch import _assign
@@ -26,6 +26,13 @@ from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
 from ..errors import ModelError
 from .parameters import as_values
+
+if TYPE_CHECKING:
+    import control
+else:  # python-control when a StateSpace is first made
+    from .._lazy import LazyModule
+
+    control = LazyModule("control")
 
 __all__ = ["UncertainSystem", "UncertainMatrix", "uncertain_system", "uncertain_mass_properties"]
 
@@ -63,6 +70,12 @@ class _Uncertain:
             d = [p.normalise(x) for p, x in zip(self.parameters, v)]
         if np.ndim(d) != 1:
             raise ModelError(f"give one set of parameter values; got shape {np.shape(d)}")
+        outside = [(p, x) for p, x in zip(self.parameters, np.reshape(d, -1)) if not abs(x) <= 1 + 1e-9]
+        if outside:  # NaN included
+            p, x = outside[0]
+            value = p.low + (p.high - p.low) * (x + 1) / 2
+            raise ModelError(f"{p.name} = {value:.6g} is outside its range [{p.low:.6g}, {p.high:.6g}]: the "
+                             "description is checked physical inside the box only (widen the range there)")
         return {p.name: float(x) for p, x in zip(self.parameters, np.reshape(d, -1))}
 
 
@@ -197,6 +210,9 @@ def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
     if np.any(topology.joint_stiffness) or np.any(topology.joint_damping):
         raise ModelError("uncertain models of joints with stiffness or damping are not supported yet: "
                          "sample them with UncertainModel.batch, or set the joints' stiffness and damping to 0")
+    if topology.n_ports:
+        raise ModelError("LFT models of flexible bodies with ports are not available; the sampled analyses "
+                         "(batch, sigma envelope, mode ranges, Monte Carlo) handle them")
     placed = lft_tree(topology, data)
     props = mass_properties_lft(topology, data, placed)
     return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed), props

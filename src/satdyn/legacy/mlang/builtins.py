@@ -50,7 +50,7 @@ REFUSED: dict[str, str] = {
         "eval evalc evalin feval assignin builtin run load save importdata fopen fclose "
         "fread fwrite fgetl fgets fscanf textscan dlmread csvread xlsread readtable readmatrix "
         "system unix dos input keyboard which what cd addpath rmpath path genpath pwd "
-        "dir ls delete mkdir rmdir copyfile movefile getenv setenv clear clc close figure "
+        "dir ls delete mkdir rmdir copyfile movefile getenv setenv figure "
         "plot hold tic toc pause exit quit str2func func2str inline py java javaObject "
         "javaMethod urlread urlwrite webread websave web rand randn randi rng"
     ).split()},
@@ -147,6 +147,19 @@ for _name, _value in (("Inf", math.inf), ("inf", math.inf), ("NaN", math.nan), (
     BUILTINS[_name] = Builtin(_name, _filled(_value), 0, 2)
 
 
+def _logical(args, nargout, budget):
+    v = args[0]
+    if isinstance(v, np.ndarray) and v.dtype != object and not isinstance(v, Char):
+        budget.charge(v.size, "logical()")
+        if v.dtype == bool:
+            return [v.copy()]
+        if np.isnan(v).any():
+            raise EvalError("logical(): NaN cannot be converted to a logical value", "logical")
+        return [v != 0]
+    raise EvalError(f"logical(): conversion to logical from {describe(v)} is not possible", "logical")
+
+
+BUILTINS["logical"] = Builtin("logical", _logical, 1, 1)
 BUILTINS["zeros"] = Builtin("zeros", lambda a, n, b: [np.zeros(_dims(a, "zeros", b))], 0, 3)
 BUILTINS["ones"] = Builtin("ones", lambda a, n, b: [np.ones(_dims(a, "ones", b))], 0, 3)
 BUILTINS["eye"] = Builtin("eye", lambda a, n, b: [np.eye(*_dims(a, "eye", b))], 0, 3)
@@ -451,6 +464,14 @@ def _char_rows(rows: list[str], budget: Budget, what: str) -> Char:
     return Char(codes.reshape(len(rows), width))
 
 
+def _precision(v: Value, name: str) -> int:
+    """A number of significant digits, at most 400 (a double has 17)."""
+    digits = _count(_scalar(v, name, "precision"), name)
+    if digits > 400:
+        raise EvalError(f"{name}(): a precision of {digits} digits is more than 400", name)
+    return digits
+
+
 @builtin("num2str", 1, 2)
 def _num2str(args, nargout, budget):
     if isinstance(args[0], Char):
@@ -461,7 +482,7 @@ def _num2str(args, nargout, budget):
         if isinstance(args[1], Char):
             fmt = as_text(args[1], "num2str() format")
         else:
-            digits = _count(_scalar(args[1], "num2str", "precision"), "num2str")
+            digits = _precision(args[1], "num2str")
             fmt = f"%{max(digits, 1) + 7}.{max(digits, 1)}g" if a.size != 1 else \
                 f"%.{max(digits, 1)}g"
     return [_char_rows(_num2str_rows(a, budget, fmt), budget, "num2str()")]
@@ -477,7 +498,7 @@ def _sprintf_builtin(args, nargout, budget):
 @builtin("mat2str", 1, 2)
 def _mat2str(args, nargout, budget):
     a = _real(args[0], "mat2str")
-    digits = _count(_scalar(args[1], "mat2str", "precision"), "mat2str") if len(args) > 1 else 15
+    digits = _precision(args[1], "mat2str") if len(args) > 1 else 15
     budget.charge(a.size, "mat2str()")
 
     def number(x):
