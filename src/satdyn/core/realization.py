@@ -3,7 +3,9 @@
 The direct model of a :class:`~satdyn.core.assembly.StructuredModel` is
 realised with, per flexible body, the states ``[eta; d eta/dt]`` of its
 cantilevered modes (the hybrid-cantilevered model of the guide, section
-2.3.2), then two integrators per spinning top (section 2.3.3):
+2.3.2), then the gyroscopic integrators z (section 2.3.3: rank(G) of them, the factors
+``[a_i; b_i]`` of :func:`~satdyn.core.reduction.gyroscopic_factors`; two per top in the
+extended model of a tree with ports):
 
     d/dt eta   = eta_dot
     d/dt eta_dot = -w^2 eta - 2 zeta w eta_dot - Phi u

@@ -462,8 +462,8 @@ class Revolute(_Frozen):
         description="Joint axis in the appendage frame (normalised; default z_a).",
     )
     angle: Real = Field(default=0.0, description="Joint configuration: tilt about the axis after TM (deg).")
-    stiffness: Real = Field(default=0.0, ge=0.0, description="Torsional stiffness k about the axis (N m/rad).")
-    damping: Real = Field(default=0.0, ge=0.0, description="Viscous damping c about the axis (N m s/rad).")
+    stiffness: NonNegative = Field(default=0.0, description="Torsional stiffness k about the axis (N m/rad).")
+    damping: NonNegative = Field(default=0.0, description="Viscous damping c about the axis (N m s/rad).")
 
     _col = field_validator("axis", mode="before")(classmethod(lambda cls, v: _column(v)))
 
