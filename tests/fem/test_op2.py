@@ -12,6 +12,8 @@
 * the same wing read from the f06, from the op2 and built in gives the same satdyn model;
 * a Simcenter Nastran f06 and a NASTRAN op2 of the same beam (pyNastran's models) agree:
   eigenvalues, grid point weight matrix, mode shapes (repeated eigenvalues: the same plane);
+* NX's MEFFMASS matrices (MPFACS, MEFMASS, RBMASSS) read as pyNastran reads them; MPFACS
+  equals L_P from the constraint forces;
 * bad input: truncated, not an op2, 64-bit, missing tables, not mass-normalised modes.
 """
 
@@ -37,7 +39,7 @@ DATA = Path(__file__).resolve().parent / "data"
 sys.path.insert(0, str(DATA))
 from regenerate import CANTILEVER, PLATE, SOLAR_ARRAY as W  # noqa: E402
 
-OP2 = ["cantilever", "solar_array", "plate", "nastran_beam_modes"]
+OP2 = ["cantilever", "solar_array", "plate", "nastran_beam_modes", "nx_meffmass_rod"]
 
 
 def readings(name):
@@ -66,8 +68,56 @@ def test_the_tables_are_pynastrans_readings(name):
             assert eigenvalue == np.float32(r["eigenvalues"][i])
             assert_array_equal(ids[:k], r["grids"])
             assert_array_equal(values[:k], r["values"][i])
-    assert t.gpwg_reference == ref["gpwg"]["reference_point"]
-    assert_array_equal(t.gpwg, ref["gpwg"]["MO"])
+    if "gpwg" in ref:
+        assert t.gpwg_reference == ref["gpwg"]["reference_point"]
+        assert_array_equal(t.gpwg, ref["gpwg"]["MO"])
+    else:
+        assert t.gpwg is None
+    assert sorted(t.matrices) == sorted(ref.get("matrices", {}))
+    for matrix, value in ref.get("matrices", {}).items():
+        assert_array_equal(t.matrices[matrix], value)
+
+
+def test_nastrans_participation_factors_are_those_of_the_constraint_forces():
+    """MPFACS (NX Nastran's MEFFMASS output, double precision) against L_P from the constraint forces at P.
+
+    The rod of nx_meffmass_rod.dat is clamped at grid 1 (the basic origin, MEFFMASS's
+    default reference point) and carries 5 kg at its tip, 100 mm away: the two routes
+    are independent (NASTRAN's Phi^T M T against -R_P / omega^2 of the single-precision
+    forces) and agree to the forces' precision.
+    """
+    from satdyn.fem.op2 import _participation
+
+    t = parse_op2((DATA / "nx_meffmass_rod.op2").read_bytes(), "rod")
+    modes = sorted(t.eigenvectors)
+    omega = np.sqrt(t.lama[:, 2])
+    ours = _participation(t, modes, omega, 1, None, "rod")
+    assert_array_equal(ours, t.matrices["MPFACS"].T)
+    mpfacs = t.matrices.pop("MPFACS")
+    from_forces = _participation(t, modes, omega, 1, None, "rod")
+    assert_allclose(from_forces, mpfacs.T, atol=1e-7 * np.abs(mpfacs).max())
+    # the first bending mode carries the 5 kg tip mass and part of the rod (0.077 kg free to move), 100 mm away
+    carried = np.hypot(*mpfacs[1:3, 0]) ** 2
+    assert 5.0 < carried < t.matrices["RBMASSS"][1, 1]
+    assert np.hypot(*mpfacs[4:6, 0]) / np.sqrt(carried) == pytest.approx(100.0, rel=1e-2)
+    # effective masses are the squares; they sum to less than the mass free to move (RBMASS, 5.0767 kg)
+    assert_allclose(t.matrices["MEFMASS"], mpfacs**2, rtol=1e-12, atol=1e-30)
+    assert (t.matrices["MEFMASS"].sum(axis=1) <= np.diag(t.matrices["RBMASSS"]) + 1e-9).all()
+    # a MEFFMASS reference point other than P shows as a disagreement with the constraint forces
+    t.matrices["MPFACS"] = mpfacs.copy()
+    t.matrices["MPFACS"][5] += 10.0 * t.matrices["MPFACS"][1]   # the factors about a point 10 mm away
+    with pytest.raises(FEError, match=r"rod: MPFACS: .*MEFFMASS\(GRID=1, ALL\) = YES"):
+        _participation(t, modes, omega, 1, None, "rod")
+    t.matrices["MPFACS"] = mpfacs
+    t.matrices["MEFMASS"] = 2 * mpfacs**2
+    with pytest.raises(FEError, match=r"rod: MEFMASS: .*not the squares"):
+        _participation(t, modes, omega, 1, None, "rod")
+
+
+def test_a_file_without_the_grid_point_weight_generator_names_the_line_and_why_not_rbmass():
+    with pytest.raises(FEError, match=r"nx_meffmass_rod.op2: GRID POINT WEIGHT GENERATOR: .*RBMASS matrix is the "
+                                      r"mass free to move.*PARAM,GRDPNT,<P>"):
+        read_op2(DATA / "nx_meffmass_rod.op2")
 
 
 @pytest.mark.parametrize("name", ["cantilever", "solar_array"])

@@ -30,8 +30,15 @@ one grid only needs none of the grids' positions.
 
 32-bit little- or big-endian files, single precision, SORT1, real results are
 read; 64-bit and double-precision files, SORT2 or complex results get a clear
-:class:`~satdyn.errors.FEError`. The MEFFMASS matrices (MEFMASS, MPFACS) of MSC
-Nastran are not read: the constraint forces give the same factors.
+:class:`~satdyn.errors.FEError`.
+
+The MEFFMASS output matrices (``MEFFMASS(GRID=P, ALL) = YES``) are read where
+present: ``MPFACS`` (the participation factors, 6 x N, double precision) then gives
+L_P and the constraint forces, where also written, must give the same factors (they
+do not when MEFFMASS's reference point is not P); ``MEFMASS`` is checked to be their
+squares. ``RBMASS`` (NX: ``RBMASSS``) is the rigid mass free to move, the A-set's: it
+lacks the mass lumped at P, so D_P still comes from the grid point weight generator,
+and RBMASS is checked not to exceed it.
 """
 
 from __future__ import annotations
@@ -54,7 +61,11 @@ REQUESTS = {
     "EIGENVECTOR": "DISPLACEMENT(PLOT) = ALL (or a SET of grids including P) in the case control",
     "SPC FORCES": "SPCFORCES(PLOT) = ALL in the case control (the participation factors at P come from them)",
     "GRID POINT WEIGHT GENERATOR": "PARAM,GRDPNT,<P> in the bulk data (P the clamped interface grid)",
+    "MPFACS": "MEFFMASS(GRID=<P>, ALL) = YES in the case control",
 }
+
+#: The MEFFMASS output matrices read (MSC Nastran writes RBMASS, NX/Simcenter RBMASSS).
+MATRICES = ("MPFACS", "MEFMASS", "RBMASS", "RBMASSS")
 
 _EIGENVECTOR_CODE = 7
 _SPC_FORCE_CODE = 3
@@ -79,6 +90,9 @@ class Op2Tables:
         Its rigid mass matrix M0 as written (MYSTRAN writes the upper block triangle only).
     subcases : set of int
         The subcases of the eigenvector and constraint-force tables (one is read).
+    matrices : dict
+        Name -> ndarray: the MEFFMASS output matrices of :data:`MATRICES` present in
+        the file (``MPFACS`` 6 x N, ``MEFMASS`` 6 x N, ``RBMASS`` 6 x 6).
     """
 
     names: list = field(default_factory=list)
@@ -88,6 +102,7 @@ class Op2Tables:
     gpwg_reference: int | None = None
     gpwg: np.ndarray | None = None
     subcases: set = field(default_factory=set)
+    matrices: dict = field(default_factory=dict)
 
 
 class _Records:
@@ -171,7 +186,7 @@ def _tables(records: _Records):
         name = bytes(records.record()).decode("latin-1").strip()
         _skip_to_end_of_header(records)
         records.marker()   # 7
-        records.record()   # the 7-word header
+        header = bytes(records.record())   # 7 words (a matrix's trailer: ncols, nrows, form, type, ...)
         subtables = []
         while True:
             if records.marker() >= 0:
@@ -188,12 +203,38 @@ def _tables(records: _Records):
                 parts.append(bytes(records.record()))
             if count == 0 and not parts:
                 break
-            subtables.append(b"".join(parts))
+            subtables.append(parts)
             records.pos = save
             if count == 0:
                 records.marker()
                 break
-        yield name, subtables
+        yield name, header, subtables
+
+
+def _matrix(header: bytes, columns: list, order: str, source: str, name: str) -> np.ndarray:
+    """A DMAP matrix table: one sub-table per column, each a list of strings ``[first row, values...]``.
+
+    Its 7-word trailer holds (number, columns, rows, form, type, ...); type 1 is real
+    single precision, 2 real double precision (complex types are refused).
+    """
+    words = np.frombuffer(header, dtype=order + "i4")
+    ncols, nrows, kind = int(words[1]), int(words[2]), int(words[4])
+    if kind not in (1, 2):
+        raise FEError(f"a complex matrix (type {kind}) is not read", source=source, table=name)
+    if len(columns) != ncols:
+        raise FEError(f"{len(columns)} columns for the {ncols} of the matrix trailer (a corrupt file)",
+                      source=source, table=name)
+    value = order + ("f4" if kind == 1 else "f8")
+    out = np.zeros((nrows, ncols))
+    for j, strings in enumerate(columns):
+        for string in strings:
+            first = int(np.frombuffer(string[:4], dtype=order + "i4")[0]) - 1
+            values = np.frombuffer(string[4:], dtype=value)
+            if first < 0 or first + values.size > nrows:
+                raise FEError(f"column {j + 1} has values past row {nrows} (a corrupt file)", source=source,
+                              table=name)
+            out[first:first + values.size, j] = values
+    return out
 
 
 def parse_op2(data: bytes, source: str = "<op2>") -> Op2Tables:
@@ -208,9 +249,12 @@ def parse_op2(data: bytes, source: str = "<op2>") -> Op2Tables:
     records = _Records(data, source)
     out = Op2Tables()
     order = records.order
-    for name, subtables in _tables(records):
+    for name, header, subtables in _tables(records):
         out.names.append(name)
-        results = subtables[1:]   # the first sub-table repeats the name (and a date)
+        if name in MATRICES:
+            out.matrices[name] = _matrix(header, subtables[1:], order, source, name)
+            continue
+        results = [b"".join(parts) for parts in subtables[1:]]   # the first sub-table repeats the name
         headers, bodies = results[0::2], results[1::2]
         if name.startswith("LAMA"):
             rows = [np.frombuffer(b, dtype=order + "i4").reshape(-1, 7) for b in bodies if b]
@@ -262,7 +306,8 @@ def read_op2(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
     path : str or Path
         The op2 file (MSC Nastran, NX/Simcenter Nastran or MYSTRAN, ``PARAM,POST,-1``),
         with the eigenvectors (``DISPLACEMENT(PLOT) = ALL``), the constraint forces
-        (``SPCFORCES(PLOT) = ALL``) and the grid point weight generator (``PARAM,GRDPNT,P``).
+        (``SPCFORCES(PLOT) = ALL``) or NASTRAN's participation factors
+        (``MEFFMASS(GRID=P, ALL) = YES``), and the grid point weight generator (``PARAM,GRDPNT,P``).
     bdf : str or Path, optional
         The input deck, read for the positions of the grids (GRID cards in the basic
         system): needed for the mode shapes' positions, and for the participation
@@ -272,7 +317,8 @@ def read_op2(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
     -------
     ModalData
         All the modes of the file, in the basic coordinate system of the FE model,
-        with L_P from the constraint forces (single precision: about 7 digits).
+        with L_P from MPFACS where written (double precision), else from the
+        constraint forces (single precision: about 7 digits).
 
     Raises
     ------
@@ -308,23 +354,21 @@ def read_op2(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
     eigenvalues = np.asarray(eigenvalues, dtype=float)
     omega = np.sqrt(np.abs(eigenvalues)) * np.sign(eigenvalues)
     check_clamped(omega / (2 * np.pi), source)
+    rbmass = t.matrices.get("RBMASS", t.matrices.get("RBMASSS"))
     if t.gpwg is None:
-        raise missing("GRID POINT WEIGHT GENERATOR")
+        raise missing("GRID POINT WEIGHT GENERATOR", "" if rbmass is None else
+                      " (the file's RBMASS matrix is the mass free to move, without the mass lumped at P, "
+                      "so it cannot stand for D_P)")
     rigid = np.triu(t.gpwg) + np.triu(t.gpwg, 1).T
+    if rbmass is not None and np.any(np.diag(rbmass) > np.diag(rigid) * (1 + 1e-5) + 1e-12 * rigid[0, 0]):
+        raise FEError("the MEFFMASS rigid mass (RBMASS) exceeds the grid point weight generator's: another "
+                      "reference point or mismatched units (PARAM,WTMASS)", source=source, table="RBMASS")
     reference = t.gpwg_reference
     coords = read_grid_positions(bdf) if bdf is not None else None
     if coords is not None and reference not in coords:
         raise FEError(f"the reference grid {reference} is not in the deck", source=str(bdf))
 
-    if sorted(t.spc_forces) != modes:
-        if not t.spc_forces:
-            raise missing("SPC FORCES")
-        raise FEError(f"constraint forces of {len(t.spc_forces)} modes for {len(modes)} eigenvalues",
-                      source=source, table="SPC FORCES")
-    lp = np.empty((len(modes), 6))
-    for k, m in enumerate(modes):
-        _, ids, forces = t.spc_forces[m]
-        lp[k] = -_wrench_at_p(ids, forces, reference, coords, source) / omega[k] ** 2
+    lp = _participation(t, modes, omega, reference, coords, source)
     check_total_mass(lp, rigid, source)
 
     grids: tuple = ()
@@ -356,6 +400,40 @@ def read_op2(path: str | Path, *, bdf: str | Path | None = None) -> ModalData:
             positions = np.full((len(grids), 3), np.nan)
     return ModalData(omega=omega, participation=lp, rigid_mass=rigid, grids=grids, positions=positions,
                      shapes=shapes, source=source)
+
+
+def _participation(t: Op2Tables, modes: list, omega: np.ndarray, reference, coords, source) -> np.ndarray:
+    """L_P (N, 6): NASTRAN's MPFACS where written, else (and also, as a check) from the constraint forces."""
+    forces = None
+    if t.spc_forces:
+        if sorted(t.spc_forces) != modes:
+            raise FEError(f"constraint forces of {len(t.spc_forces)} modes for {len(modes)} eigenvalues",
+                          source=source, table="SPC FORCES")
+        forces = np.empty((len(modes), 6))
+        for k, m in enumerate(modes):
+            _, ids, values = t.spc_forces[m]
+            forces[k] = -_wrench_at_p(ids, values, reference, coords, source) / omega[k] ** 2
+    mpfacs = t.matrices.get("MPFACS")
+    if mpfacs is None:
+        if forces is None:
+            raise FEError(f"no SPC FORCES table; request it with {REQUESTS['SPC FORCES']}, or the participation "
+                          f"factors with {REQUESTS['MPFACS']}", source=source, table="SPC FORCES")
+        return forces
+    if mpfacs.shape != (6, len(modes)):
+        raise FEError(f"a {mpfacs.shape[0]} x {mpfacs.shape[1]} matrix for 6 x {len(modes)} (6 directions, one "
+                      "column per mode)", source=source, table="MPFACS")
+    lp = mpfacs.T.copy()
+    scale = max(np.abs(lp).max(axis=0).max(), 1e-300)
+    if forces is not None and np.abs(forces - lp).max() > 1e-4 * scale:
+        raise FEError("the participation factors (MPFACS) are not those of the constraint forces at the "
+                      f"reference grid {reference}: the MEFFMASS reference point is another one; use "
+                      f"MEFFMASS(GRID={reference}, ALL) = YES", source=source, table="MPFACS")
+    effective = t.matrices.get("MEFMASS")
+    if effective is not None and (effective.shape != mpfacs.shape or
+                                  np.abs(effective - mpfacs**2).max() > 1e-4 * max(np.abs(effective).max(), 1e-300)):
+        raise FEError("the effective masses (MEFMASS) are not the squares of the participation factors "
+                      "(MPFACS)", source=source, table="MEFMASS")
+    return lp
 
 
 def _wrench_at_p(ids, forces, reference, coords, source) -> np.ndarray:

@@ -10,7 +10,8 @@ For each ``<name>.op2`` of this folder it writes ``<name>.op2.json``: the eigenv
 (LAMA, or the eigenvalues of the eigenvector table), the mode numbers, the grid ids
 and values of the eigenvectors and constraint forces (at most ``GRIDS`` grids, the
 first ones, for the bigger models) and the grid point weight generator's reference
-point and matrix M0, all as pyNastran reads them.
+point and matrix M0, and the MEFFMASS output matrices (MPFACS, MEFMASS, RBMASS), all as
+pyNastran reads them.
 """
 
 from __future__ import annotations
@@ -40,9 +41,13 @@ def readings(path: Path) -> dict:
         out["lama"] = {"modes": lama.mode.tolist(), "eigenvalues": lama.eigenvalues.astype(float).tolist(),
                        "generalized_mass": lama.generalized_mass.astype(float).tolist()}
     if op2.eigenvectors:
-        out["eigenvectors"] = _table(op2.eigenvectors[1])
+        out["eigenvectors"] = _table(next(iter(op2.eigenvectors.values())))
     if op2.spc_forces:
-        out["spc_forces"] = _table(op2.spc_forces[1])
+        out["spc_forces"] = _table(next(iter(op2.spc_forces.values())))
+    matrices = {name: m.data.toarray() if hasattr(m.data, "toarray") else m.data
+                for name, m in op2.matrices.items() if name in ("MPFACS", "MEFMASS", "RBMASS", "RBMASSS")}
+    if matrices:
+        out["matrices"] = {name: value.astype(float).tolist() for name, value in sorted(matrices.items())}
     if op2.grid_point_weight:
         gpw = next(iter(op2.grid_point_weight.values()))
         out["gpwg"] = {"reference_point": int(gpw.reference_point), "MO": gpw.MO.astype(float).tolist()}
