@@ -133,6 +133,76 @@ def test_values_at_a_threshold_are_decided_by_the_objects_checks(changes):
     assert outcome(satdyn.validate, data) == outcome(unbatched, data)
 
 
+def _body_at_residual(c: float, seed: int) -> dict:
+    """GOOD's flexible panel with 6 modes whose residual mass is ``c`` times the threshold (times 1)."""
+    from satdyn.core.assembly import rigid_mass_matrix
+    from satdyn.core.checks import TOLERANCE
+
+    rng = np.random.default_rng(seed)
+    cg = rng.uniform(-1, 1, 3)
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    inertia = (q * rng.uniform(2, 3, 3)) @ q.T  # principal moments in [2, 3]: realisable
+    d = rigid_mass_matrix(np.float64(rng.uniform(2, 20)), cg, inertia)
+    t = c * TOLERANCE * np.abs(np.linalg.eigvalsh(d)).max()
+    w, v = np.linalg.eigh(d - t * np.eye(6))
+    lp = (v * np.sqrt(w)) @ v.T  # L^T L = D - t 1: residual t 1
+    body = {"type": "flexible", "mass": float(d[0, 0]), "cg": cg.tolist(),
+            "inertia": {"xx": inertia[0, 0], "yy": inertia[1, 1], "zz": inertia[2, 2],
+                        "xy": inertia[0, 1], "xz": inertia[0, 2], "yz": inertia[1, 2]},
+            "modes": {"participation": lp.tolist(), "frequencies": [1.0 + k for k in range(6)], "damping": 0.01}}
+    return mutated(appendages__0__body=body)
+
+
+@settings(max_examples=15, deadline=None)
+@given(st.floats(0.2, 5.0), st.integers(0, 2**16))
+def test_the_batched_residual_check_accepts_only_what_the_body_accepts(c, seed):
+    # the batched pass decides by a Cholesky factorisation against a bound of the scale:
+    # what it accepts, the body's own eigenvalue check accepts; near the threshold it defers
+    from satdyn.description.physics import DEFER
+
+    data = _body_at_residual(c, seed)
+    if physics_ok(Spacecraft.model_validate(data, context={DEFER: True})):
+        assert body_by_body(data) == satdyn.validate(data)
+        assert c > 1
+    assert outcome(satdyn.validate, data) == outcome(unbatched, data)
+
+
+def test_the_batched_residual_check_accepts_a_clear_margin():
+    from satdyn.description.physics import DEFER
+
+    for seed in range(5):
+        assert physics_ok(Spacecraft.model_validate(_body_at_residual(1e3, seed), context={DEFER: True}))
+        assert not physics_ok(Spacecraft.model_validate(_body_at_residual(0.5, seed), context={DEFER: True}))
+
+
+def test_appendages_without_a_joint_share_the_default_one():
+    sc = satdyn.validate(flexible_spacecraft(3, 2, seed=1, as_dict=True))
+    joints = [a.joint for a in sc.appendages]
+    assert all(j is joints[0] for j in joints) and joints[0] == satdyn.description.Clamped()
+
+
+def test_bulk_allocation_moves_what_it_made_to_the_oldest_generation():
+    import gc
+
+    from satdyn.core.tree import bulk_allocation
+
+    enabled = gc.isenabled()
+    with bulk_allocation():
+        assert not gc.isenabled()
+        made = [[k] for k in range(1000)]
+    assert gc.isenabled() == enabled
+    assert gc.get_count()[0] < 100  # not left in the youngest generation to be visited again
+    assert gc.is_tracked(made[0]) and gc.get_freeze_count() == 0
+    gc.freeze()  # a process that freezes objects itself keeps them frozen
+    try:
+        frozen = gc.get_freeze_count()
+        with bulk_allocation():
+            more = [[k] for k in range(10)]
+        assert gc.get_freeze_count() == frozen and more
+    finally:
+        gc.unfreeze()
+
+
 def test_objects_made_in_python_still_check_themselves():
     from satdyn.description import Inertia
 

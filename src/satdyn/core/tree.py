@@ -41,12 +41,25 @@ def bulk_allocation():
     Building tens of thousands of description objects or rows otherwise
     triggers collections whose cost grows with everything alive, which makes
     the work grow faster than linearly with the number of bodies.
+
+    On leaving, the objects made are moved to the collector's oldest generation
+    (``gc.freeze()`` then ``gc.unfreeze()``, which moves without visiting): they
+    are long-lived (a description, a flattened tree), and the young-generation
+    collections that would otherwise visit them all once or twice right after
+    the block cost as much as a third of validating a large description. They
+    are collected as usual by the next full collection. Objects of the caller
+    still young at that point are promoted with them, as surviving a collection
+    would have done. Where the process keeps objects frozen itself
+    (``gc.get_freeze_count() > 0``), nothing is moved: unfreezing would release them.
     """
     enabled = gc.isenabled()
     gc.disable()
     try:
         yield
     finally:
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
+            gc.unfreeze()
         if enabled:
             gc.enable()
 
@@ -405,6 +418,7 @@ class _Builder:
         order = {id(tok): k for k, tok in enumerate(self.joints)}
         depth = np.array([r["depth"] for r in rows])
         nm = self.n_modes
+        counts = np.array([len(b.modes.participation) for _, b in self.modes], dtype=int)
         topology = Topology(
             names=tuple(r["name"] for r in rows),
             paths=tuple(r["path"] for r in rows),
@@ -413,13 +427,12 @@ class _Builder:
             levels=tuple(np.flatnonzero(depth == d) for d in range(depth.max() + 1)),
             kind=tuple(r["kind"] for r in rows),
             revolute=np.array([r["revolute"] for r in rows], dtype=bool),
-            joint_chain=tuple(tuple(order[t] for t in r["chain"]) for r in rows),
+            joint_chain=tuple(tuple(map(order.__getitem__, r["chain"])) for r in rows),
             joint_body=np.array([t["body"] for t in self.joints], dtype=int),
             joint_labels=tuple(t["label"] for t in self.joints),
             joint_paths=tuple(t["path"] for t in self.joints),
-            mode_body=np.array([i for i, b in self.modes for _ in range(b.modes.count)], dtype=int),
-            mode_at_cg=np.array([b.modes.reference == "cg" for _, b in self.modes for _ in range(b.modes.count)],
-                                dtype=bool),
+            mode_body=np.repeat(np.array([i for i, _ in self.modes], dtype=int), counts),
+            mode_at_cg=np.repeat(np.array([b.modes.reference == "cg" for _, b in self.modes], dtype=bool), counts),
             spinner_body=np.array([i for i, _ in self.spinners], dtype=int),
             joint_stiffness=np.array([t["stiffness"] for t in self.joints], dtype=float),
             joint_damping=np.array([t["damping"] for t in self.joints], dtype=float),
@@ -440,7 +453,9 @@ class _Builder:
             mass=np.array([r["mass"] for r in rows]),
             cg=nested_floats([r["cg"] for r in rows], (3,)),
             inertia=_tensors(nested_floats([r["inertia"] for r in rows], (6,))),
-            participation=nested_floats([row for _, b in self.modes for row in b.modes.participation], (6,)),
+            participation=np.fromiter(chain.from_iterable(chain.from_iterable(b.modes.participation
+                                                                              for _, b in self.modes)),
+                                      float, count=6 * nm).reshape(nm, 6),
             omega=np.fromiter(chain.from_iterable(b.modes.frequencies for _, b in self.modes), float, count=nm),
             zeta=np.fromiter(chain.from_iterable(b.modes.damping for _, b in self.modes), float, count=nm),
             spin_rate=np.array([b.spin_rate for _, b in self.spinners], dtype=float),

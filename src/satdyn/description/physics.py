@@ -15,6 +15,8 @@ checks.
 
 from __future__ import annotations
 
+from itertools import chain
+from operator import attrgetter
 from typing import Any
 
 import numpy as np
@@ -48,22 +50,29 @@ def physics_ok(spacecraft) -> bool:
     rotations: list = []
     flexible: list = []
     _collect(spacecraft.hub, spacecraft.appendages, inertias, rotations, flexible)
-    if inertias and not _inertias_ok(nested_floats(inertias, (3, 3))):
+    tensors = _tensors(inertias)
+    if inertias and not _inertias_ok(tensors):
         return False
     if rotations and not _rotations_ok(nested_floats(rotations, (3, 3))):
         return False
     by_count: dict[int, list] = {}
-    for body in flexible:
-        by_count.setdefault(len(body.modes.participation), []).append(body)
-    return all(_residual_ok(bodies) for bodies in by_count.values())
+    for index, body in flexible:
+        by_count.setdefault(len(body.modes.participation), []).append((index, body))
+    return all(_residual_ok(group, tensors) for group in by_count.values())
 
 
-def _matrix(i) -> list:
-    return [[i.xx, i.xy, i.xz], [i.xy, i.yy, i.yz], [i.xz, i.yz, i.zz]]
+#: The nine entries of an Inertia's tensor, row by row (a C-level getter: no Python call per body).
+_ENTRIES = attrgetter("xx", "xy", "xz", "xy", "yy", "yz", "xz", "yz", "zz")
+
+
+def _tensors(inertias: list) -> np.ndarray:
+    """(n, 3, 3) tensors of n :class:`~satdyn.description.schema.Inertia` objects."""
+    n = len(inertias)
+    return np.fromiter(chain.from_iterable(map(_ENTRIES, inertias)), float, count=9 * n).reshape(n, 3, 3)
 
 
 def _collect(hub, appendages, inertias: list, rotations: list, flexible: list) -> None:
-    inertias.append(_matrix(hub.inertia))
+    inertias.append(hub.inertia)
     _collect_appendages(appendages, inertias, rotations, flexible)
 
 
@@ -75,11 +84,13 @@ def _collect_appendages(appendages, inertias: list, rotations: list, flexible: l
         if kind == "assembly":
             _collect(body.hub, body.appendages, inertias, rotations, flexible)
         elif kind != "spinner":
-            inertias.append(_matrix(body.inertia))
             if kind == "flexible":
-                flexible.append(body)
+                flexible.append((len(inertias), body))  # with the index of its inertia
+                inertias.append(body.inertia)
                 if body.appendages:  # attached at its ports
                     _collect_appendages(body.appendages, inertias, rotations, flexible)
+            else:
+                inertias.append(body.inertia)
 
 
 def _inertias_ok(m: np.ndarray) -> bool:
@@ -97,17 +108,35 @@ def _rotations_ok(m: np.ndarray) -> bool:
     return bool(np.all(err < 1e-6 * (1 - 1e-6)) and np.all(np.linalg.det(m) > 0.5))
 
 
-def _residual_ok(bodies: list) -> bool:
-    """D_P - L_P^T L_P positive definite (see schema.FlexibleBody._residual_mass), with a margin."""
-    mass = np.array([b.mass for b in bodies])
+def _residual_ok(group: list, tensors: np.ndarray) -> bool:
+    """D_P - L_P^T L_P positive definite (see schema.FlexibleBody._residual_mass), with a margin.
+
+    The body's own check asks for the smallest eigenvalue above ``TOLERANCE`` times the largest
+    eigenvalue of D_P. Here a Cholesky factorisation of D_P - L_P^T L_P - t 1, with t that relative
+    threshold plus twice the margin times the Frobenius norm of D_P (at least its largest eigenvalue),
+    decides it: where it succeeds, the smallest eigenvalue exceeds t less the factorisation's rounding
+    (a few 1e-16 of D_P), so the body's check passes too. Anything else, a body near the threshold
+    included, is left to the body's check. A factorisation costs a seventh of an eigenvalue problem.
+    """
+    bodies = [b for _, b in group]
+    mass = np.fromiter(map(_MASS, bodies), float, count=len(bodies))
     cg = nested_floats([b.cg for b in bodies], (3,))
-    inertia = nested_floats([_matrix(b.inertia) for b in bodies], (3, 3))
+    inertia = tensors[[i for i, _ in group]]
     lp = nested_floats([b.modes.participation for b in bodies], (len(bodies[0].modes.participation), 6))
     at_cg = np.array([b.modes.reference == "cg" for b in bodies])
     if at_cg.any():  # L_P = L_A tau_AP (schema.FlexibleBody.participation_at_anchor)
         lp[at_cg] = np.stack([b.participation_at_anchor() for b, c in zip(bodies, at_cg) if c])
     d = rigid_mass_matrix(mass, cg, inertia)
     residual = d - np.swapaxes(lp, -1, -2) @ lp
-    smallest = np.linalg.eigvalsh(0.5 * (residual + np.swapaxes(residual, -1, -2)))[..., 0]
-    scale = np.abs(np.linalg.eigvalsh(d)).max(axis=-1)
-    return bool(np.all(smallest > (TOLERANCE + _MARGIN) * scale))
+    residual = 0.5 * (residual + np.swapaxes(residual, -1, -2))
+    bound = np.sqrt(np.einsum("...ij,...ij->...", d, d))  # >= the largest |eigenvalue| of D_P
+    shift = (TOLERANCE + 2 * _MARGIN) * bound
+    residual[..., range(6), range(6)] -= shift[..., None]
+    try:
+        np.linalg.cholesky(residual)
+    except np.linalg.LinAlgError:
+        return False
+    return True
+
+
+_MASS = attrgetter("mass")

@@ -475,6 +475,10 @@ class Revolute(_Frozen):
 
 Joint = Annotated[Union[Clamped, Revolute], Field(discriminator="type")]
 
+#: The default joint. The objects are immutable, so every appendage without a joint can share one:
+#: making one per appendage cost a tenth of validating a description of thousands of appendages.
+_CLAMPED = Clamped()
+
 
 def _z_onto(axis: np.ndarray) -> np.ndarray:
     """The smallest rotation taking z = [0, 0, 1] onto the unit vector ``axis`` (a half turn about x if -z)."""
@@ -527,7 +531,7 @@ class Appendage(_Frozen):
         default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]],
         description="TM: direction cosine matrix whose columns are x_a, y_a, z_a in the parent frame.",
     )
-    joint: Joint = Field(default_factory=Clamped)
+    joint: Joint = Field(default_factory=lambda: _CLAMPED)
     body: Body
 
     _col = field_validator("anchor", mode="before")(classmethod(lambda cls, v: _column(v)))
