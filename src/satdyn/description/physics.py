@@ -36,8 +36,8 @@ _MARGIN = 1e-12
 
 def deferred(info: Any) -> bool:
     """Whether the validation under way defers its physics checks to :func:`physics_ok`."""
-    context = getattr(info, "context", None)
-    return bool(context) and bool(context.get(DEFER))
+    context = info.context  # called by three validators of every body: kept to one lookup
+    return context is not None and bool(context.get(DEFER))
 
 
 def physics_ok(spacecraft) -> bool:

@@ -219,6 +219,8 @@ class Modes(_Frozen):
         # a single valid ratio for all the modes; an invalid one is reported by _scalar_damping
         if isinstance(value, dict):
             d, rows = value.get("damping"), value.get("participation")
+            if type(d) is list:  # the usual case, one ratio per mode: nothing to spread
+                return value
             if _is_number(d) and math.isfinite(d) and d >= 0 and isinstance(rows, (list, tuple)) and rows:
                 return {**value, "damping": [float(d)] * len(rows)}
         return value
