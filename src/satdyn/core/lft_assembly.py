@@ -195,16 +195,44 @@ def _body_model(topology: Topology, data: SymbolicData, b: int) -> Lft:
     return (tau.T @ rigid @ tau).reduced()
 
 
+def centre_of_mass_weights(topology: Topology, data: SymbolicData, placed: _Placed) -> tuple[Lft, list[Lft]]:
+    """The mass fractions ``mu_c = m_c / M`` (n x 1) and every body's centre of mass q_c (3x1) in R_b.
+
+    ``G = sum_c mu_c q_c``: the centre of mass as a combination of positions
+    whose weights depend on the masses alone.
+    """
+    masses = vstack([data.scalar("mass", (b,)) for b in range(topology.n_bodies)])
+    total = constant(np.ones((1, topology.n_bodies))) @ masses
+    fractions = (masses @ total.reduced().inv()).reduced()
+    cgs = [(placed.anchor[b] + placed.rotation[b] @ data.array("cg", (b,), (3, 1))).reduced()
+           for b in range(topology.n_bodies)]
+    return fractions, cgs
+
+
+def _skew_from_centre(p: Lft, fractions: Lft, cgs: list[Lft]) -> Lft:
+    """``(*(p - G))`` as ``sum_c mu_c (*(p - q_c))``: the positions enter before the mass fractions."""
+    n = len(cgs)
+    stack = vstack([skew((p - q).reduced()) for q in cgs])          # rows (c, i)
+    perm = (np.arange(3)[:, None] + 3 * np.arange(n)[None, :]).ravel()   # rows (i, c)
+    return (fractions.T.kron_identity(3) @ stack[perm, :]).reduced()
+
+
 def direct_lft(topology: Topology, data: SymbolicData, point: Lft | None = None,
-               placed: _Placed | None = None) -> Lft:
-    """The direct dynamics model at ``point`` (3x1 LFT in R_b; default O), inputs and outputs in channel order."""
+               placed: _Placed | None = None, centre: tuple[Lft, list[Lft]] | None = None) -> Lft:
+    """The direct dynamics model at ``point`` (3x1 LFT in R_b; default O), inputs and outputs in channel order.
+
+    ``centre`` (from :func:`centre_of_mass_weights`) writes the model at G
+    with every lever arm ``p_b - G`` as a combination of positions weighted by
+    mass fractions, instead of transporting the model from O.
+    """
     placed = placed or _Placed(topology, data)
     nj = topology.n_joints
     n = 6 + nj
     total = constant(np.zeros((n, n)))
     for b in range(topology.n_bodies):
         p = placed.anchor[b]
-        cols = [constant(np.vstack([np.eye(3), np.zeros((3, 3))])), vstack([-skew(p), np.eye(3)])]
+        lever_b = skew(p) if centre is None else _skew_from_centre(p, *centre)
+        cols = [constant(np.vstack([np.eye(3), np.zeros((3, 3))])), vstack([-lever_b, np.eye(3)])]
         for j in range(nj):
             if j in topology.joint_chain[b]:
                 r = placed.joint_axis[j]
@@ -214,7 +242,7 @@ def direct_lft(topology: Topology, data: SymbolicData, point: Lft | None = None,
                 cols.append(constant(np.zeros((6, 1))))
         jac = (_blockdiag2(placed.rotation[b].T) @ hstack(cols)).reduced()   # J_b in the body frame
         total = (total + jac.T @ _body_model(topology, data, b) @ jac).reduced()
-    if point is None:
+    if point is None or centre is not None:
         return total
     # u_O = tau u_R with a_O = a_R + (*R) dw/dt
     tau = _transport(point)
