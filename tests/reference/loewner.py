@@ -28,7 +28,13 @@ def loewner_singular_values(f, n_points: int = 48, lo: float = -0.95, hi: float 
     """
     x = (lo + hi) / 2 + (hi - lo) / 2 * np.cos(np.pi * (np.arange(n_points) + 0.5) / n_points)
     values = np.asarray(f(x))
-    values = values / np.abs(values).max()
+    # equilibrate rows and columns (the degree does not change): entries of very different
+    # sizes (a 1e-3 kg m^2 gimbal beside a 5 kg m^2 platform) would sink below the rounding
+    rows = np.sqrt(np.mean(np.abs(values) ** 2, axis=(0, 2)))
+    cols = np.sqrt(np.mean(np.abs(values) ** 2, axis=(0, 1)))
+    rows[rows == 0] = 1.0
+    cols[cols == 0] = 1.0
+    values = values / rows[:, None] / cols[None, :]
     mu, lam = x[0::2], x[1::2]
     fm, fl = values[0::2], values[1::2]
     blocks = (fm[:, None] - fl[None, :]) / (mu[:, None] - lam[None, :])[..., None, None]
@@ -37,13 +43,25 @@ def loewner_singular_values(f, n_points: int = 48, lo: float = -0.95, hi: float 
     return np.linalg.svd(loewner, compute_uv=False)
 
 
-def loewner_rank(f, n_points: int = 48, rtol: float = 1e-8, **kw) -> int:
-    """The McMillan degree of ``f`` in its scalar argument: the Loewner rank (see the module)."""
+def loewner_rank(f, n_points: int = 48, floor: float = 1e-10, **kw) -> int:
+    """The McMillan degree of ``f`` in its scalar argument: the Loewner rank (see the module).
+
+    The rank is cut at the widest gap (in decades) between consecutive singular
+    values among those that fall below ``floor`` times the largest: the values
+    of a rational matrix are exact to rounding, so its Loewner singular values
+    drop from the last genuine one (often 1e-6 to 1e-9 here: a pole far from the
+    sample points is weak) to the rounding level (1e-13 to 1e-11).
+    """
     s = loewner_singular_values(f, n_points, **kw)
-    return int(np.sum(s > rtol * s[0])) if s.size and s[0] > 0 else 0
+    if not s.size or s[0] == 0:
+        return 0
+    s = np.maximum(s / s[0], 1e-16)   # below the rounding level: zero
+    drops = np.log10(s[:-1]) - np.log10(s[1:])
+    candidates = np.flatnonzero(s[1:] < floor)
+    return int(candidates[np.argmax(drops[candidates])] + 1) if candidates.size else s.size
 
 
-def parameter_bound(um, name: str, quantity, others=None, n_points: int = 48, rtol: float = 1e-8) -> int:
+def parameter_bound(um, name: str, quantity, others=None, n_points: int = 48) -> int:
     """The Loewner-rank bound of parameter ``name`` in a quantity of an UncertainModel's batch.
 
     ``quantity`` maps a ModelBatch to an array (n, p, q): e.g. the inertia at G,
@@ -58,4 +76,4 @@ def parameter_bound(um, name: str, quantity, others=None, n_points: int = 48, rt
         norm[:, k] = d
         return quantity(um.batch(um.denormalise(norm)))
 
-    return loewner_rank(f, n_points, rtol)
+    return loewner_rank(f, n_points)

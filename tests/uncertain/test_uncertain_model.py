@@ -154,13 +154,16 @@ def test_lft_at_other_reference_points(examples, at):
 
 
 def test_documented_repetition_counts(examples):
-    """The counts docs/uncertainty.md gives: a fixed reference point halves those at G."""
+    """The counts docs/uncertainty.md gives (at G, a position takes the repetitions it takes at O)."""
     sc = satdyn.load(examples / "Spacecraft2.yaml")
     u = {"appendages[0].joint.angle": UncertainReal(name="q", nominal=10, plusminus=20),
          "hub.mass": UncertainReal(name="m", nominal=100, percentage=10)}
     sc = sc.model_copy(update={"uncertain": u})
     assert uncertain_model(sc, at="O").lft("inverse").counts == {"q": 16, "m": 3}
-    assert uncertain_model(sc).lft("inverse").counts == {"q": 32, "m": 9}
+    assert uncertain_model(sc).lft("inverse").counts == {"q": 24, "m": 9}
     um = uncertain_model(examples / "Spacecraft1u.yaml")
-    assert um.lft("inverse").counts == {"MB_m": 9, "SA1_Px": 8, "SA1_Py": 8, "SA1_m": 9, "SA1_CGx": 8,
-                                        "SA2_Py": 8, "SA2_Pz": 8, "SA2_m": 9, "SA2_CGy": 8}
+    assert um.lft("inverse").counts == {"MB_m": 9, "SA1_Px": 4, "SA1_Py": 4, "SA1_m": 9, "SA1_CGx": 6,
+                                        "SA2_Py": 4, "SA2_Pz": 4, "SA2_m": 9, "SA2_CGy": 4}
+    assert um.mass_properties_lft()["inertia_at_cg"].counts == {
+        "MB_m": 3, "SA1_Px": 4, "SA1_Py": 4, "SA1_m": 3, "SA1_CGx": 4, "SA2_Py": 4, "SA2_Pz": 4, "SA2_m": 3,
+        "SA2_CGy": 4}

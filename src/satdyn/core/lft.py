@@ -33,7 +33,7 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 __all__ = ["INTEGRATOR", "Lft", "constant", "parameter", "integrator", "hstack", "vstack", "block_diag",
-           "combination", "feedback"]
+           "combination", "feedback", "schur_complement"]
 
 #: Name of the block of integrators 1/s.
 INTEGRATOR = "1/s"
@@ -351,6 +351,29 @@ def feedback(g: Lft, h: Lft, sign: float = -1.0) -> Lft:
     b = np.vstack([bg @ e, bh @ dg @ e])
     c = np.hstack([cg_closed, s * dg @ e @ ch])
     return _merge(a, b, c, dg @ e, g.blocks, h.blocks)
+
+
+def schur_complement(f: Lft, n: int) -> Lft:
+    """``F11 - F12 F22^-1 F21`` of a square LFT whose last ``n`` rows and columns are F22, with F's blocks.
+
+    The Schur complement is F with its last n outputs constrained to zero and
+    the last n inputs eliminated, ``[y; 0] = F(Delta) [u; x]``: solving the
+    second row for x through the nominal ``D22`` (which must be invertible)
+    and substituting leaves Delta as it is, so the repetition counts are
+    those of F, where the formula would hold F three times.
+    """
+    p, q = f.shape
+    if p != q or not 0 < n < p:
+        raise ValueError(f"schur_complement needs a square LFT larger than n = {n}; got shape {f.shape}")
+    k = p - n
+    d22 = f.d[k:, k:]
+    if np.linalg.cond(d22) > 1e12:
+        raise ValueError("schur_complement: the nominal F22 is singular")
+    solve_c = np.linalg.solve(d22, f.c[k:])          # D22^-1 C2
+    solve_d = np.linalg.solve(d22, f.d[k:, :k])      # D22^-1 D21
+    b2, d12 = f.b[:, k:], f.d[:k, k:]
+    return Lft(f.a - b2 @ solve_c, f.b[:, :k] - b2 @ solve_d, f.c[:k] - d12 @ solve_c,
+               f.d[:k, :k] - d12 @ solve_d, f.blocks)
 
 
 # ---------------------------------------------------------------------- internals

@@ -97,9 +97,10 @@ def _rotation(axis: np.ndarray, t: Lft) -> Lft:
     return half @ half
 
 
-def _transport(v: Lft) -> Lft:
-    """The 6x6 kinematic model [[1, (*v)], [0, 1]] of eq. 2.1 for a 3x1 LFT v."""
-    return vstack([hstack([np.eye(3), skew(v)]), hstack([np.zeros((3, 3)), np.eye(3)])])
+def _transport(v: Lft | None, v_skew: Lft | None = None) -> Lft:
+    """The 6x6 kinematic model [[1, (*v)], [0, 1]] of eq. 2.1 for a 3x1 LFT v (or its ``(*v)``)."""
+    sv = skew(v) if v_skew is None else v_skew
+    return vstack([hstack([np.eye(3), sv]), hstack([np.zeros((3, 3)), np.eye(3)])])
 
 
 def _blockdiag2(r: Lft) -> Lft:
@@ -135,24 +136,55 @@ def lft_tree(topology: Topology, data: SymbolicData) -> _Placed:
     return _Placed(topology, data)
 
 
+def pair_matrix(topology: Topology, data: SymbolicData) -> Lft:
+    """``P = m m^T / M - diag(m)`` (n x n, m the bodies' masses, M their sum), each mass once.
+
+    ``M (*G)^T (*G) - sum_c m_c (*q_c)^T (*q_c) = Q^T (P kron 1) Q`` with Q the
+    stacked ``(*q_c)``: P holds all that the masses do to the inertia at G.
+    It is the Schur complement of the (n+1) x (n+1) matrix
+    ``K = -sum_c m_c w_c w_c^T``, ``w_c = [e_c; -1]`` (``[[-diag(m), m], [m^T, -M]]``),
+    affine in each mass with a rank-one coefficient; the Schur complement
+    keeps K's single repetition of each mass (:func:`~satdyn.core.lft.schur_complement`),
+    where ``m (1/M) m^T`` would hold each mass three times.
+    """
+    n = topology.n_bodies
+    terms = []
+    base = np.zeros((n + 1, n + 1))
+    for c in range(n):
+        w = np.zeros((n + 1, 1))
+        w[c, 0], w[n, 0] = 1.0, -1.0
+        terms.append((data.scalar("mass", (c,)), -w @ w.T))
+    k = combination(base, terms)
+    return L.schur_complement(k, 1).reduced()
+
+
 def mass_properties_lft(topology: Topology, data: SymbolicData, placed: _Placed | None = None):
-    """Total mass (1x1), centre of mass G (3x1) and inertia at G (3x3) in R_b, as LFTs."""
+    """Total mass (1x1), centre of mass G (3x1) and inertia at G (3x3) in R_b, as LFTs.
+
+    The inertia at G is ``sum_b R_b I_b R_b^T - Q^T (P kron 1_3) Q`` (Huygens-Steiner
+    summed over the bodies; P from :func:`pair_matrix`, Q the stacked ``(*q_c)`` of
+    the bodies' centres of mass): the masses enter once, in P, and the positions
+    once on each side, in Q.
+    """
     placed = placed or _Placed(topology, data)
+    n = topology.n_bodies
     mass = constant([[0.0]])
     first = constant(np.zeros((3, 1)))
-    inertia = constant(np.zeros((3, 3)))
-    for b in range(topology.n_bodies):
+    rotated = constant(np.zeros((3, 3)))
+    cgs = []
+    for b in range(n):
         m = data.scalar("mass", (b,))
         r = placed.rotation[b]
-        c = placed.anchor[b] + r @ data.array("cg", (b,), (3, 1))
-        sc = skew(c)
+        c = (placed.anchor[b] + r @ data.array("cg", (b,), (3, 1))).reduced()
+        cgs.append(c)
         mass = mass + m
         first = first + c @ m
-        inertia = inertia + r @ data.array("inertia", (b,), (3, 3)) @ r.T - sc @ m.kron_identity(3) @ sc
-    mass, first, inertia = mass.reduced(), first.reduced(), inertia.reduced()
+        rotated = rotated + r @ data.array("inertia", (b,), (3, 3)) @ r.T
+    mass, first, rotated = mass.reduced(), first.reduced(), rotated.reduced()
     cg = (first @ mass.inv()).reduced()
-    sg = skew(cg)
-    inertia_g = (inertia + sg @ mass.kron_identity(3) @ sg).reduced()
+    perm = (np.arange(3)[:, None] + 3 * np.arange(n)[None, :]).ravel()   # rows (c, i) -> (i, c)
+    q = vstack([skew(c) for c in cgs])[perm, :].reduced()
+    inertia_g = (rotated - q.T @ pair_matrix(topology, data).kron_identity(3) @ q).reduced()
     return mass, cg, inertia_g
 
 
@@ -209,21 +241,31 @@ def centre_of_mass_weights(topology: Topology, data: SymbolicData, placed: _Plac
     return fractions, cgs
 
 
-def _skew_from_centre(p: Lft, fractions: Lft, cgs: list[Lft]) -> Lft:
-    """``(*(p - G))`` as ``sum_c mu_c (*(p - q_c))``: the positions enter before the mass fractions."""
+def centre_skew(fractions: Lft, cgs: list[Lft]) -> Lft:
+    """``(*G)`` as ``sum_c mu_c (*q_c)``: the positions enter before the mass fractions.
+
+    ``G = u / M`` and ``sum_c mu_c q_c`` are the same function, but not the
+    same LFT: repetitions count the distinct functions that precede and follow
+    each occurrence of a block (the rank of its Hankel matrix over words,
+    Beck & Doyle 1999), and the blocks of an LFT do not commute in that count.
+    In ``(*(u / M))`` the masses are applied first and a position second, after
+    the mass fractions ``m_c / M`` of the bodies it moves and those it does not
+    move (two functions): each position is doubled in the model at G (8
+    repetitions instead of 4 in Spacecraft1u). Here a position acts first, on
+    the inputs, and the masses after it.
+    """
     n = len(cgs)
-    stack = vstack([skew((p - q).reduced()) for q in cgs])          # rows (c, i)
+    stack = vstack([skew(q) for q in cgs])                        # rows (c, i)
     perm = (np.arange(3)[:, None] + 3 * np.arange(n)[None, :]).ravel()   # rows (i, c)
     return (fractions.T.kron_identity(3) @ stack[perm, :]).reduced()
 
 
 def direct_lft(topology: Topology, data: SymbolicData, point: Lft | None = None,
-               placed: _Placed | None = None, centre: tuple[Lft, list[Lft]] | None = None) -> Lft:
+               placed: _Placed | None = None, point_skew: Lft | None = None) -> Lft:
     """The direct dynamics model at ``point`` (3x1 LFT in R_b; default O), inputs and outputs in channel order.
 
-    ``centre`` (from :func:`centre_of_mass_weights`) writes the model at G
-    with every lever arm ``p_b - G`` as a combination of positions weighted by
-    mass fractions, instead of transporting the model from O.
+    ``point_skew``, if given, is ``(*point)`` written otherwise than from the
+    vector (:func:`centre_skew` for G) and is used in place of ``point``.
     """
     placed = placed or _Placed(topology, data)
     nj = topology.n_joints
@@ -231,8 +273,7 @@ def direct_lft(topology: Topology, data: SymbolicData, point: Lft | None = None,
     total = constant(np.zeros((n, n)))
     for b in range(topology.n_bodies):
         p = placed.anchor[b]
-        lever_b = skew(p) if centre is None else _skew_from_centre(p, *centre)
-        cols = [constant(np.vstack([np.eye(3), np.zeros((3, 3))])), vstack([-lever_b, np.eye(3)])]
+        cols = [constant(np.vstack([np.eye(3), np.zeros((3, 3))])), vstack([-skew(p), np.eye(3)])]
         for j in range(nj):
             if j in topology.joint_chain[b]:
                 r = placed.joint_axis[j]
@@ -242,10 +283,10 @@ def direct_lft(topology: Topology, data: SymbolicData, point: Lft | None = None,
                 cols.append(constant(np.zeros((6, 1))))
         jac = (_blockdiag2(placed.rotation[b].T) @ hstack(cols)).reduced()   # J_b in the body frame
         total = (total + jac.T @ _body_model(topology, data, b) @ jac).reduced()
-    if point is None or centre is not None:
+    if point is None and point_skew is None:
         return total
     # u_O = tau u_R with a_O = a_R + (*R) dw/dt
-    tau = _transport(point)
+    tau = _transport(point if point_skew is None else None, point_skew)
     if nj:
         tau = L.block_diag([tau, np.eye(nj)])
     return (tau.T @ total @ tau).reduced()

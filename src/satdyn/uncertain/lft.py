@@ -17,7 +17,7 @@ import numpy as np
 
 from ..batch import _assign
 from ..core.lft import INTEGRATOR, Lft, constant
-from ..core.lft_assembly import SymbolicData, centre_of_mass_weights, direct_lft, lft_tree, mass_properties_lft
+from ..core.lft_assembly import SymbolicData, centre_of_mass_weights, centre_skew, direct_lft, lft_tree, mass_properties_lft
 from ..core.points import resolve_point
 from ..core.tree import LocalData, flatten
 from ..description.uncertain import parse_path
@@ -70,10 +70,10 @@ def assemble(umodel) -> tuple[Lft, tuple[Lft, Lft, Lft]]:
                          "(batch, sigma envelope, mode ranges, Monte Carlo) handle them")
     placed = lft_tree(topology, data)
     props = mass_properties_lft(topology, data, placed)
-    centre = None
+    point_skew = None
     if resolve_point(topology, umodel.at).kind == "G":
-        centre = centre_of_mass_weights(topology, data, placed)
-    return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed, centre), props
+        point_skew = centre_skew(*centre_of_mass_weights(topology, data, placed))
+    return direct_lft(topology, data, _point(umodel, topology, data, placed, props), placed, point_skew), props
 
 
 def uncertain_system(umodel, model: str = "inverse", reduce: bool = True) -> UncertainSystem:
