@@ -108,6 +108,23 @@ def test_bad_fe_bodies_get_clear_errors(folder, body, message):
         spacecraft(folder, body)
 
 
+def test_a_body_that_cannot_be_read_is_reported_with_the_other_problems_of_the_file(folder):
+    path = folder / "sat.yaml"
+    path.write_text("hub: {name: Platform, mass: -400, inertia: {xx: 300, yy: 320, zz: 280}}\n"
+                    "appendages:\n"
+                    "  - name: Wing\n    body: {type: flexible, modes: {file: nowhere.f06}}\n"
+                    "  - name: Mast\n    body: {type: beam, length: 2, lenght: 3}\n"
+                    "  - name: Box\n    body: {type: rigid, mass: 5, inertia: {xx: 1, yy: 1, zz: 3}}\n"
+                    "  - name: Arm\n    body: {type: assembly, file: missing.yaml}\n")
+    with pytest.raises(satdyn.DescriptionError) as err:
+        satdyn.load(path)
+    paths = [p.path for p in err.value.problems]
+    assert paths == ["hub.mass", "appendages[0].body.modes.file", "appendages[1].body.lenght",
+                     "appendages[2].body.inertia", "appendages[3].body.file"], str(err.value)
+    # nothing is reported from inside the bodies that could not be read (their raw keys are not fields)
+    assert "file: file not found" in str(err.value) and "triangle" in str(err.value)
+
+
 def test_satdyn_model_shows_the_effective_mass_table(folder):
     path = folder / "sat.yaml"
     path.write_text(HUB + "appendages:\n  - name: Wing\n    anchor: [0, 0.8, 0]\n"

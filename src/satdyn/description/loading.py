@@ -158,9 +158,10 @@ def load_with_messages(path: str | Path, globals: Mapping[str, Any] | None = Non
 
 
 #: Keys of the internal state threaded through the loaders with the options:
-#: the lines printed, the sub-file root, the bodies counted so far.
-_MESSAGES, _ROOT, _BODIES = "_messages", "_root", "_bodies"
-_INTERNAL = (_MESSAGES, _ROOT, _BODIES)
+#: the lines printed, the sub-file root, the bodies counted so far, the bodies
+#: that could not be read from their files (FE results, sub-files).
+_MESSAGES, _ROOT, _BODIES, _UNREAD = "_messages", "_root", "_bodies", "_unread"
+_INTERNAL = (_MESSAGES, _ROOT, _BODIES, _UNREAD)
 
 
 def _internal_options(options: dict, root: Path) -> dict:
@@ -286,11 +287,26 @@ def _from_yaml_data(
     data: dict, node: yaml.Node | None, source: str, base: Path, stack: tuple, cache: dict, options: dict
 ) -> Spacecraft:
     problems: list[Problem] = []
-    options = {**options, _BODIES: [0]}  # the bodies of this file, its sub-files' counted each use
+    # the bodies of this file, its sub-files' counted each use; the bodies not read from their files
+    options = {**options, _BODIES: [0], _UNREAD: []}
     data = _resolve_files(data, (), base, source, node, stack, cache, options, problems)
     if problems:
+        # the rest of the file is validated too, so that every problem shows at once; what is
+        # found inside a body that could not be read from its file is the consequence of that
+        unread = [format_path(loc) for loc in options[_UNREAD]]
+        try:
+            _validate(data, source=source, node=node)
+        except DescriptionError as err:
+            problems += [p for p in err.problems if p.source not in (None, source) or
+                         not any(_within(p.path, body) for body in unread)]
+            problems.sort(key=lambda p: (p.source != source, p.line or 0))   # in the order of the file
         raise DescriptionError(problems, source=source)
     return _validate(data, source=source, node=node)
+
+
+def _within(path: str, body: str) -> bool:
+    """Whether the field path ``path`` is ``body`` or lies inside it."""
+    return path == body or path.startswith((body + ".", body + "["))
 
 
 def _resolve_files(value, loc, base, source, node, stack, cache, options, problems):
@@ -303,15 +319,18 @@ def _resolve_files(value, loc, base, source, node, stack, cache, options, proble
             if extra:
                 problems.append(_problem(loc, f"an assembly read from a file takes no other keys; "
                                               f"got {sorted(extra)}", None, source, node))
+                options[_UNREAD].append(loc)
                 return value
             name = value["file"]
             if not isinstance(name, str) or not name:
                 problems.append(_problem((*loc, "file"), "must be a file name", name, source, node))
+                options[_UNREAD].append(loc)
                 return value
             try:
                 path = resolve_subfile(name, base, options[_ROOT])
             except SubfileError as err:
                 problems.append(_problem((*loc, "file"), str(err), name, source, node))
+                options[_UNREAD].append(loc)
                 return value
             try:
                 sub = _load(path, stack, cache, options)
@@ -321,6 +340,7 @@ def _resolve_files(value, loc, base, source, node, stack, cache, options, proble
                 # file-level problem of the sub-file: say who named it
                 p = err.problems[0]
                 problems.append(_problem((*loc, "file"), f"{p.message} ({base / name})", None, source, node))
+                options[_UNREAD].append(loc)
                 return value
             _charge_bodies(sub, cache, options, (*loc, "file"), source, node)
             dumped = inline_uncertain(sub.model_dump(exclude={"uncertain"}), sub.uncertain)
@@ -372,6 +392,8 @@ def _fe_body(value, loc, base, source, node, stack, cache, options, problems):
     body, found = expand_fe_body(value, open_file)
     for path, message, got in found:
         problems.append(_problem((*loc, *path), message, got, source, node))
+    if body is None:
+        options[_UNREAD].append(loc)
     if body is not None and body.get("appendages"):   # what it carries at its ports may be FE bodies too
         body["appendages"] = _resolve_files(body["appendages"], (*loc, "appendages"), base, source, node,
                                             stack, cache, options, problems)
