@@ -56,12 +56,14 @@ a flexible body, any point of a rigid one) by one more Jacobian.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
 from ..errors import ModelError
 from ..kinematics import cross, skew
 from .assembly import StructuredModel, rigid_mass_matrix
+from .condensation import condensed_response
 from .frequency import direct_response as _structured_direct_response
 from .realization import direct_matrices as _structured_direct_matrices
 from .realization import inverse_matrices as _structured_inverse_matrices
@@ -104,100 +106,160 @@ class Internal:
 
 
 @dataclass(frozen=True)
-class PortedModel:
-    """The direct model of a tree with ports: an extended structured model and its internal channels.
+class Extended:
+    """The extended structured model of eq. (3), dense in the internal channels (for realisations).
 
     Attributes
     ----------
-    extended : StructuredModel
-        M_e(s) over ``[u; internal]`` (u: hub twist at ``point`` and joint accelerations).
-    n_physical : int
-        Number of physical channels n = 6 + joints.
+    model : StructuredModel
+        M_e(s) over ``[u; internal]`` (u: hub twist at the reference point and joint accelerations).
     stiffness, damping : ndarray, shape (..., ni, ni)
         K_i and C_i of the internal channels (eq. 3).
     jacobians : ndarray, shape (..., nb, 6, n_e)
         Twist of each body's anchor P (in R_b) per unit extended channel acceleration.
-    internal_labels : tuple of str
+    port_jacobians : ndarray, shape (..., np, 6, n_e)
     """
 
-    extended: StructuredModel
-    n_physical: int
+    model: StructuredModel
     stiffness: np.ndarray
     damping: np.ndarray
     jacobians: np.ndarray
-    internal_labels: tuple[str, ...] = ()
-    port_jacobians: np.ndarray | None = None
-    internal_omega: np.ndarray | None = None
+    port_jacobians: np.ndarray
 
-    # the attributes the rest of satdyn reads from a StructuredModel
+
+@dataclass(frozen=True, eq=False)
+class PortedModel:
+    """The direct model of a tree with ports, at a reference point.
+
+    Frequency responses, the residual mass (D) and the rigid mass matrix come from the
+    recursive condensation of :mod:`satdyn.core.condensation` (linear in the bodies);
+    the extended structured model of eq. (3), dense in the internal channels, is built
+    on first use (state-space realisations, point outputs).
+
+    Attributes
+    ----------
+    tree : FlatTree
+    internal : Internal
+        The internal channels: carriers' modes and residual-flexibility springs.
+    point : ndarray, shape (..., 3)
+        The reference point in R_b, from O (m).
+    """
+
+    tree: FlatTree
+    internal: Internal
+    point: np.ndarray
+
     @property
-    def point(self) -> np.ndarray:
-        return self.extended.point
+    def n_physical(self) -> int:
+        """Number of physical channels n = 6 + joints."""
+        return 6 + self.tree.topology.n_joints
 
     @property
     def size(self) -> int:
         return self.n_physical
 
     @property
+    def internal_labels(self) -> tuple[str, ...]:
+        return self.internal.labels
+
+    @property
     def n_internal(self) -> int:
-        return self.extended.size - self.n_physical
+        return len(self.internal.labels)
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
-        return self.extended.batch_shape
+        return self.tree.batch_shape
+
+    @property
+    def _carrier_modes(self) -> np.ndarray:
+        return np.concatenate([np.zeros(0, dtype=int)] + [m for m, _ in self.internal.mode_columns.values()])
 
     @property
     def n_states(self) -> int:
-        return self.extended.n_states + 2 * self.n_internal
+        top = self.tree.topology
+        leaves = top.n_modes - len(self._carrier_modes)
+        return 2 * leaves + 2 * top.n_spinners + 2 * self.n_internal
 
-    @property
+    @cached_property
     def mass_matrix(self) -> np.ndarray:
         """The rigid mass matrix of the physical channels (all bodies rigid)."""
-        n = self.n_physical
-        return self.extended.mass_matrix[..., :n, :n]
+        return condensed_response(self.tree, self.internal, point=self.point, rigid=True)
 
     @property
     def omega(self) -> np.ndarray:
         """Cantilevered frequencies of every mode (leaves' then carriers'), for plotting ranges."""
-        return np.concatenate([self.extended.omega, self.internal_omega], axis=-1)
+        top = self.tree.topology
+        w = np.broadcast_to(self.tree.omega, self.batch_shape + (top.n_modes,))
+        carriers = self._carrier_modes
+        leaf = np.ones(top.n_modes, dtype=bool)
+        leaf[carriers] = False
+        return np.concatenate([w[..., leaf], w[..., carriers]], axis=-1)
 
     @property
     def gyro_momentum(self) -> np.ndarray:
-        return self.extended.gyro_momentum
+        return np.asarray(self.tree.spinner_momentum).copy()
 
-    @property
+    @cached_property
     def feedthrough(self) -> np.ndarray:
-        """The condensed residual mass D_uu - D_ui D_ii^-1 D_iu: the direct model's D matrix."""
-        d = self.extended.feedthrough
-        n = self.n_physical
-        if self.n_internal == 0:
-            return d
-        _residual_inverse(d[..., n:, n:], self.internal_labels)
-        return d[..., :n, :n] - d[..., :n, n:] @ np.linalg.solve(d[..., n:, n:], d[..., n:, :n])
+        """The condensed residual mass D_uu - D_ui D_ii^-1 D_iu: the direct model's D matrix.
+
+        Raises :class:`~satdyn.errors.ModelError` when D_ii is not positive definite.
+        """
+        return condensed_response(self.tree, self.internal, point=self.point)
 
     def at(self, point) -> PortedModel:
-        """The same model written at another point of R_b (eq. 2.1 on the hub channels).
+        """The same model written at another point of R_b (eq. 2.1 on the hub channels)."""
+        point = np.array(np.broadcast_to(np.asarray(point, dtype=float), self.batch_shape + (3,)))
+        return replace(self, point=point)
 
-        ``u_old = t u_new`` with t the identity but for ``t[:3, 3:6] = (*(R_new - R_old))``;
-        applied to the three columns it changes, so that moving costs O(channels^2).
-        """
-        point = np.broadcast_to(np.asarray(point, dtype=float), self.batch_shape + (3,))
-        lever = skew(point - self.point)
+    # the dense extended model (eq. 3), on first use
+    @cached_property
+    def dense(self) -> Extended:
+        return _extended_at(_extended(self.tree, self.internal), self.point)
 
-        def right_batched(x, extra):
-            lv = lever.reshape(lever.shape[:-2] + (1,) * extra + lever.shape[-2:])
-            x = x.copy()
-            x[..., 3:6] += x[..., :3] @ lv
-            return x
+    @property
+    def extended(self) -> StructuredModel:
+        return self.dense.model
 
-        e = self.extended
-        k = right_batched(e.mass_matrix, 0)
-        k = np.swapaxes(right_batched(np.swapaxes(k, -1, -2), 0), -1, -2)
-        extended = replace(e, point=np.array(point), mass_matrix=k, modal_inputs=right_batched(e.modal_inputs, 0),
-                           gyro_inputs=right_batched(e.gyro_inputs, 0))
-        return replace(self, extended=extended, jacobians=right_batched(self.jacobians, 1),
-                       port_jacobians=None if self.port_jacobians is None
-                       else right_batched(self.port_jacobians, 1))
+    @property
+    def stiffness(self) -> np.ndarray:
+        return self.dense.stiffness
+
+    @property
+    def damping(self) -> np.ndarray:
+        return self.dense.damping
+
+    @property
+    def jacobians(self) -> np.ndarray:
+        return self.dense.jacobians
+
+    @property
+    def port_jacobians(self) -> np.ndarray:
+        return self.dense.port_jacobians
+
+
+def _extended_at(ext: Extended, point) -> Extended:
+    """The extended model written at another point (eq. 2.1 on the hub channels).
+
+    ``u_old = t u_new`` with t the identity but for ``t[:3, 3:6] = (*(R_new - R_old))``;
+    applied to the three columns it changes, so that moving costs O(channels^2).
+    """
+    e = ext.model
+    point = np.broadcast_to(np.asarray(point, dtype=float), e.batch_shape + (3,))
+    lever = skew(point - e.point)
+
+    def right_batched(x, extra):
+        lv = lever.reshape(lever.shape[:-2] + (1,) * extra + lever.shape[-2:])
+        x = x.copy()
+        x[..., 3:6] += x[..., :3] @ lv
+        return x
+
+    k = right_batched(e.mass_matrix, 0)
+    k = np.swapaxes(right_batched(np.swapaxes(k, -1, -2), 0), -1, -2)
+    model = replace(e, point=np.array(point), mass_matrix=k, modal_inputs=right_batched(e.modal_inputs, 0),
+                    gyro_inputs=right_batched(e.gyro_inputs, 0))
+    return replace(ext, model=model, jacobians=right_batched(ext.jacobians, 1),
+                   port_jacobians=right_batched(ext.port_jacobians, 1))
 
 
 # --------------------------------------------------------------------------- assembly
@@ -305,19 +367,10 @@ def point_jacobian(pm: PortedModel, tree: FlatTree, body: int, point=None, port:
                                                                     tree.batch_shape + (3,)))
 
 
-def ported_model(tree: FlatTree, point=None) -> PortedModel:
-    """The extended structured model of a tree whose flexible bodies may carry appendages (eq. 3).
-
-    Every array may carry leading batch dimensions. ``point``: the reference point in R_b
-    (O when omitted).
-    """
+def _extended(tree: FlatTree, internal: Internal) -> Extended:
+    """The extended structured model of eq. (3) at O, dense in the internal channels."""
     top = tree.topology
-    sprung = [path for path, k, c in zip(top.joint_paths, top.joint_stiffness, top.joint_damping) if k or c]
-    if sprung:
-        raise ModelError(f"joint stiffness and damping are not available in a tree whose flexible bodies carry "
-                         f"appendages on ports; got a spring or damper on {', '.join(sprung)}")
     batch = tree.batch_shape
-    internal = _internal(tree)
     n0 = 6 + top.n_joints
     n = n0 + len(internal.labels)
     jac, port_jac = body_jacobians(tree, internal, n)
@@ -365,10 +418,22 @@ def ported_model(tree: FlatTree, point=None) -> PortedModel:
         zeta=np.array(np.broadcast_to(tree.zeta, batch + (top.n_modes,))[..., rows]),
         mode_body=np.asarray(top.mode_body)[rows].copy(), gyro_inputs=gyro,
         gyro_momentum=np.asarray(tree.spinner_momentum).copy())
-    carrier_modes = np.concatenate([np.zeros(0, dtype=int)] + [m for m, _ in internal.mode_columns.values()])
-    w_int = np.array(np.broadcast_to(tree.omega, batch + (top.n_modes,))[..., carrier_modes])
-    pm = PortedModel(extended, n0, stiffness, damping, jac, internal.labels, port_jac, w_int)
-    return pm if point is None else pm.at(point)
+    return Extended(extended, stiffness, damping, jac, port_jac)
+
+
+def ported_model(tree: FlatTree, point=None) -> PortedModel:
+    """The direct model of a tree whose flexible bodies may carry appendages (eq. 3).
+
+    Every array may carry leading batch dimensions. ``point``: the reference point in R_b
+    (O when omitted). Cheap: the condensations are done when asked for.
+    """
+    top = tree.topology
+    sprung = [path for path, k, c in zip(top.joint_paths, top.joint_stiffness, top.joint_damping) if k or c]
+    if sprung:
+        raise ModelError(f"joint stiffness and damping are not available in a tree whose flexible bodies carry "
+                         f"appendages on ports; got a spring or damper on {', '.join(sprung)}")
+    return PortedModel(tree, _internal(tree), np.zeros(tree.batch_shape + (3,))).at(
+        np.zeros(3) if point is None else point)
 
 
 # --------------------------------------------------------------------------- responses
@@ -396,18 +461,18 @@ def extended_inverse_response(pm: PortedModel, s) -> np.ndarray:
 
 
 def direct_response(sm, s) -> np.ndarray:
-    """M(s) of a :class:`PortedModel` (eq. 3) or of a :class:`StructuredModel`: (*batch, F, n, n)."""
+    """M(s) of a :class:`PortedModel` (eq. 3, condensed from the tips) or of a :class:`StructuredModel`.
+
+    Shape (*batch, F, n, n); linear in the bodies (:mod:`satdyn.core.condensation`).
+    """
     if not isinstance(sm, PortedModel):
         return _structured_direct_response(sm, s)
-    return np.linalg.inv(inverse_response(sm, s))
+    return condensed_response(sm.tree, sm.internal, np.atleast_1d(np.asarray(s, dtype=complex)), sm.point)
 
 
 def inverse_response(sm, s) -> np.ndarray:
-    """The inverse model at ``s``: (*batch, F, n, n)."""
-    if not isinstance(sm, PortedModel):
-        return np.linalg.inv(_structured_direct_response(sm, s))
-    n = sm.n_physical
-    return extended_inverse_response(sm, s)[..., :n, :]
+    """The inverse model at ``s``: the inverse of the (6 + joints) matrix M(s), (*batch, F, n, n)."""
+    return np.linalg.inv(direct_response(sm, s))
 
 
 # --------------------------------------------------------------------------- realisations

@@ -21,6 +21,8 @@ inside an appendage's sub-assembly come before that appendage's own joint
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import gc
 import math
 from contextlib import contextmanager
@@ -349,7 +351,7 @@ def _flatten(spacecraft) -> tuple[Topology, LocalData]:
     b = _Builder()
     hub = spacecraft.hub
     b.add("hub", hub.name, hub.name, (), -1, 0, None, hub, np.zeros(3), np.eye(3))
-    b.visit(spacecraft.appendages, parent=0, depth=1, chain=(), loc=())
+    b.visit(spacecraft.appendages, parent=0, depth=1, chain=())
     return b.result()
 
 
@@ -377,10 +379,10 @@ class _Builder:
         })
         return len(self.rows) - 1
 
-    def visit(self, appendages, parent, depth, chain, loc, ports=None) -> None:
+    def visit(self, appendages, parent, depth, chain, ports=None) -> None:
         for i, app in enumerate(appendages):
             body = app.body
-            here = (*loc, "appendages", i)
+            here = i  # the appendage's index in its parent's list: Locations builds the path on demand
             path = f"{self.rows[parent]['path']}/{app.name}"
             token = None
             own = chain
@@ -398,7 +400,7 @@ class _Builder:
             if token is not None:
                 token["body"] = index
             if body.type == "assembly":
-                self.visit(body.appendages, index, depth + 1, own, (*here, "body"))
+                self.visit(body.appendages, index, depth + 1, own)
             elif body.type == "flexible":
                 self.mode_start[index] = self.n_modes
                 self.modes.append((index, body))
@@ -407,7 +409,7 @@ class _Builder:
                     first = len(self.ports)
                     self.ports.extend((index, p, f"{path}/{p.name}") for p in body.ports)
                     names = {p.name: first + k for k, p in enumerate(body.ports)}
-                    self.visit(body.appendages, index, depth + 1, own, (*here, "body"), names)
+                    self.visit(body.appendages, index, depth + 1, own, names)
             elif body.type == "spinner":
                 self.spinners.append((index, body))
             if token is not None:
@@ -422,9 +424,9 @@ class _Builder:
         topology = Topology(
             names=tuple(r["name"] for r in rows),
             paths=tuple(r["path"] for r in rows),
-            loc=tuple(r["loc"] for r in rows),
+            loc=Locations(tuple(r["parent"] for r in rows), tuple(r["loc"] for r in rows)),
             parent=np.array([r["parent"] for r in rows], dtype=int),
-            levels=tuple(np.flatnonzero(depth == d) for d in range(depth.max() + 1)),
+            levels=_levels(depth),
             kind=tuple(r["kind"] for r in rows),
             revolute=np.array([r["revolute"] for r in rows], dtype=bool),
             joint_chain=tuple(tuple(map(order.__getitem__, r["chain"])) for r in rows),
@@ -466,6 +468,50 @@ class _Builder:
                                        for _, p, _ in self.ports], dtype=float).reshape(-1, 6, 6),
         )
         return topology, local
+
+
+def _levels(depth: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Body indices at each depth, in body order (one sort: a chain of N bodies has N levels)."""
+    order = np.argsort(depth, kind="stable")
+    return tuple(np.split(order, np.searchsorted(depth[order], np.arange(1, depth.max() + 1))))
+
+
+class Locations(Sequence):
+    """The description path of each body's appendage, built when read.
+
+    ``loc[b]`` is ``("appendages", 0, "body", "appendages", 1)`` for the second appendage of the
+    first appendage's body, ``()`` for the hub: a tuple as long as the body is deep, so that
+    storing them all would make flattening a chain of N bodies cost N^2.
+    """
+
+    def __init__(self, parent: tuple[int, ...], index: tuple) -> None:
+        self._parent = parent
+        self._index = index
+
+    def __len__(self) -> int:
+        return len(self._parent)
+
+    def __getitem__(self, b):
+        if isinstance(b, slice):
+            return tuple(self[k] for k in range(*b.indices(len(self))))
+        b = range(len(self))[b]
+        parts: list = []
+        while b > 0:
+            parts.append(self._index[b])
+            b = self._parent[b]
+            parts.append("appendages")
+            if b > 0:
+                parts.append("body")
+        return tuple(reversed(parts))
+
+    def __eq__(self, other) -> bool:
+        return tuple(self) == tuple(other) if isinstance(other, Sequence) else NotImplemented
+
+    def __hash__(self) -> int:
+        return hash((self._parent, self._index))
+
+    def __repr__(self) -> str:
+        return f"Locations({tuple(self)!r})"
 
 
 def _port_rows(ports) -> np.ndarray:

@@ -1,0 +1,251 @@
+"""The direct model of a tree with ports by recursive condensation from the tips.
+
+Each body i, with everything it carries, is seen from its anchor P_i as a
+dynamic mass Z_i(s) over ``[x_Pi; joint accelerations]`` (x_Pi: the twist of
+P_i in R_b; the joint channels are those of the whole tree, zero outside the
+subtree of i). Walking the tree from the deepest level up:
+
+* a body's own terms at P_i: its rigid mass D_i (SDT guide eq. 2.5), for a
+  flexible leaf ``- L_P^T diag(s^2 / (s^2 + 2 zeta w s + w^2)) L_P`` (eq. 2.6),
+  for a spinning top ``h (x y^T - y x^T) / s`` on the rotations (eq. 2.7, x, y
+  the top's axes in R_b);
+* a child c joins its parent through its joint and its anchor (eqs. 1.5 and
+  2.14): ``x_Pc = tau_{Pc Pi} x_Pi + a_c theta_dd_c`` (a_c: the joint's axis on
+  the rotations), so it adds ``T_c^T Z_c(s) T_c``;
+* a flexible body with ports closes the two-port model of each port by what the
+  port carries (docs/flexible-trees.md, eq. 2): with its modal coordinates
+  eta and the residual-flexibility coordinates d of its ports as ``xi``, a child
+  on port k moves with ``x_Pc = tau x_Pi + E_k xi + a_c theta_dd_c``,
+  ``E_k = [Psi_k, U_k]``, and the body's equations over ``[x_Pi; theta_dd; xi]``
+
+      [ A_xx   A_xxi  ]      A_xx  = D_i + sum_c T_c^T Z_c T_c
+      [ A_xix  A_xixi ]      A_xix = [L_P, 0] + sum_c E_kc^T (Z_c T_c)_{x rows}
+                             A_xixi = diag(1 + 2 zeta w / s + w^2 / s^2, Lambda_r^-1 / s^2) + sum_c E_kc^T Z_c E_kc
+
+  condense onto its anchor by one Schur complement,
+  ``Z_i = A_xx - A_xxi A_xixi^-1 A_xix``: the TITOP model of the body closed by
+  its load (Alazard et al., AIAA 2015-1778; Chebbi et al., Multibody System
+  Dynamics 41(1), 2017, for chains).
+
+The hub's Z_0, written at the reference point (eq. 2.1), is the direct model
+M(s). This is the block elimination, deepest bodies first, of eq. (3) of
+:mod:`satdyn.core.ports` (the extended structured model over all the internal
+channels): the same M(s), at a cost linear in the bodies (each step a solve
+of the size of one body's modes) instead of the cube of all the modes. At
+``s = inf`` it is the elimination of the extended residual mass D_e, whose
+pivots ``A_xixi(inf)`` are positive definite exactly when D_e's internal block
+is: each is checked, and the first that is not is reported with its body.
+
+Z_i(s) is complex symmetric unless the subtree holds spinning tops (G/s is
+skew). Each step restores that symmetry: rounding errors that break it are
+not the perturbation of any physical tree, and a chain amplifies them (on a
+chain of 12 links of ``benchmarks/flexible_trees.py`` the unsymmetrised
+recursion loses 8 digits at 10 rad/s; symmetrised it agrees with the dense
+condensation of eq. (3) to 1e-11 on 40 links). A subtree with tops keeps its
+unsymmetric Z.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ModelError
+from ..kinematics import skew
+from .assembly import rigid_mass_matrix
+from .tree import FlatTree
+
+__all__ = ["condensed_response"]
+
+
+def _congruence(z: np.ndarray, lever: np.ndarray) -> np.ndarray:
+    """T^T Z T with T = [[1, (*lever)], [0, 1]] on the first six channels (..., n, n); ``lever`` (..., 3, 3)."""
+    z = z.copy()
+    z[..., :, 3:6] += z[..., :, :3] @ lever
+    z[..., 3:6, :] += np.swapaxes(lever, -1, -2) @ z[..., :3, :]
+    return z
+
+
+def _joint(z: np.ndarray, column: int, axis: np.ndarray) -> np.ndarray:
+    """T^T Z T with x = y + [0; a] theta_dd (joint channel ``column``, axis a (..., 3))."""
+    z = z.copy()
+    z[..., :, column] += (z[..., :, 3:6] @ axis[..., :, None])[..., 0]
+    z[..., column, :] += (axis[..., None, :] @ z[..., 3:6, :])[..., 0, :]
+    return z
+
+
+def _groups(index: np.ndarray, count: int) -> list[np.ndarray]:
+    """For each of ``count`` owners, the positions of ``index`` equal to it (one pass)."""
+    order = np.argsort(index, kind="stable")
+    bounds = np.searchsorted(index[order], np.arange(count + 1))
+    return [order[bounds[i]:bounds[i + 1]] for i in range(count)]
+
+
+def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool = False) -> np.ndarray:
+    """M(s) of a tree with ports, condensed from the tips (see the module's docstring).
+
+    Parameters
+    ----------
+    tree : FlatTree
+    internal : satdyn.core.ports.Internal
+        The carriers' modes and the ports' residual-flexibility directions.
+    s : array_like of complex, shape (F,) or (*batch, F), optional
+        Laplace variables (rad/s). Omitted: ``s = inf``, the residual mass (the direct
+        model's D matrix, real), with the pivots checked.
+    point : array_like, shape (..., 3), optional
+        Reference point in R_b, from O (m); O when omitted.
+    rigid : bool
+        Every body rigid (the modes frozen): the rigid mass matrix K, real.
+
+    Returns
+    -------
+    ndarray, shape (*batch, F, n, n), or (*batch, n, n) when ``s`` is omitted or ``rigid``
+        n = 6 + joints; inputs the accelerations at ``point``, outputs the forces.
+    """
+    top = tree.topology
+    batch = tree.batch_shape
+    nb, n = top.n_bodies, 6 + top.n_joints
+    infinite = s is None or rigid
+    if infinite:
+        inv_s = np.zeros(batch + (1,))
+    else:
+        s = np.atleast_1d(np.asarray(s, dtype=complex))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            inv_s = np.broadcast_to(1.0 / s.astype(np.result_type(tree.mass, 1j)), batch + s.shape[-1:])
+    inv_s2 = inv_s**2
+    frame = inv_s.shape                                             # (*batch, F)
+    dtype = np.result_type(tree.mass, float) if infinite else np.result_type(tree.mass, 1j)
+
+    d = rigid_mass_matrix(tree.mass, tree.cg - tree.anchor, tree.inertia)    # (..., nb, 6, 6) at P, R_b
+    d = np.broadcast_to(d, batch + d.shape[-3:])
+    anchor = np.broadcast_to(tree.anchor, batch + (nb, 3))
+    omega = np.broadcast_to(tree.omega, batch + (top.n_modes,))
+    zeta = np.broadcast_to(tree.zeta, batch + (top.n_modes,))
+    participation = np.broadcast_to(tree.mode_participation, batch + (top.n_modes, 6))
+    modes_of = _groups(np.asarray(top.mode_body, dtype=int), nb)
+    spinners_of = _groups(np.asarray(top.spinner_body, dtype=int), nb)
+    children_of = _groups(np.asarray(top.parent, dtype=int)[1:], nb)
+    joint_of = {int(b): j for j, b in enumerate(top.joint_body)}
+    attach = top.attach_port if top.attach_port is not None else -np.ones(nb, dtype=int)
+    rows_of = _groups(np.asarray(top.port_row, dtype=int), top.n_ports)
+    ports_of = _groups(np.asarray(top.port_body, dtype=int), nb)
+
+    spun = set()                                                   # bodies with a spinning top below them
+    for b in np.asarray(top.spinner_body, dtype=int):
+        while b >= 0 and int(b) not in spun:
+            spun.add(int(b))
+            b = int(top.parent[b])
+    pending: dict[int, np.ndarray] = {}
+    for level in reversed(top.levels):
+        for b in (int(x) for x in level):
+            z = np.zeros(frame + (n, n), dtype=dtype)
+            z[..., :6, :6] = d[..., b, None, :, :]
+            modes = modes_of[b]
+            carrier = b in internal.mode_columns
+            if len(modes) and not carrier and not rigid:            # a flexible leaf (eq. 2.6)
+                lam = 1.0 + 2 * zeta[..., None, modes] * omega[..., None, modes] * inv_s[..., None] \
+                    + omega[..., None, modes] ** 2 * inv_s2[..., None]
+                lp = participation[..., None, modes, :]
+                z[..., :6, :6] -= np.swapaxes(lp, -1, -2) @ (lp / lam[..., None])
+            if not rigid:
+                for t in spinners_of[b]:                           # eq. 2.7
+                    rot = np.broadcast_to(tree.rotation[..., b, :, :], batch + (3, 3))
+                    x, y = rot[..., :, 0], rot[..., :, 1]
+                    g = x[..., :, None] * y[..., None, :] - y[..., :, None] * x[..., None, :]
+                    h = np.broadcast_to(tree.spinner_momentum[..., t], batch)
+                    z[..., 3:6, 3:6] += (h[..., None, None] * g)[..., None, :, :] * inv_s[..., None, None]
+            kids = [int(c) for c in children_of[b] + 1]
+            if carrier and not rigid:
+                z = _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of, ports_of, anchor,
+                                 participation, omega, zeta, inv_s, inv_s2, check=s is None)
+            else:
+                for c in kids:
+                    z += _congruence(_child(tree, pending.pop(c), c, b, joint_of, anchor), _lever(anchor, b, c))
+            if b not in spun:  # see the module's docstring: rounding must not make Z unsymmetric
+                z = 0.5 * (z + np.swapaxes(z, -1, -2))
+            pending[b] = z
+    z = pending.pop(0)
+    if point is not None:
+        lever = skew(np.broadcast_to(np.asarray(point, dtype=float), batch + (3,)) - anchor[..., 0, :])
+        z = _congruence(z, lever[..., None, :, :])
+    return z[..., 0, :, :] if infinite else z
+
+
+def _child(tree: FlatTree, z: np.ndarray, c: int, b: int, joint_of: dict, anchor: np.ndarray) -> np.ndarray:
+    """A child's dynamic mass through its joint, at its own anchor: over [y; theta_dd], y = x_Pc - a_c theta_dd_c."""
+    if c in joint_of:
+        j = joint_of[c]
+        axis = np.broadcast_to(tree.joint_axis[..., j, :], tree.batch_shape + (3,))
+        z = _joint(z, 6 + j, axis[..., None, :])
+    return z
+
+
+def _lever(anchor: np.ndarray, b: int, c: int) -> np.ndarray:
+    """(*(P_b - P_c)), shaped to broadcast over the frequencies: x_Pc = tau x_Pb."""
+    return skew(anchor[..., b, :] - anchor[..., c, :])[..., None, :, :]
+
+
+def _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of, ports_of, anchor, participation,
+                 omega, zeta, inv_s, inv_s2, check):
+    """Add a carrier's children through its ports and condense its modal and residual coordinates xi."""
+    top = tree.topology
+    batch, frame = tree.batch_shape, inv_s.shape
+    n = z.shape[-1]
+    modes, cols = internal.mode_columns[b]
+    nm = len(modes)
+    offset, res = nm, {}
+    for k in ports_of[b]:
+        if int(k) in internal.residual_columns:
+            rcols, u, eig = internal.residual_columns[int(k)]
+            res[int(k)] = (offset, rcols, u, eig)
+            offset += len(rcols)
+    m = offset
+    a_xi = np.zeros(frame + (n, m), dtype=z.dtype)
+    a_ii = np.zeros(frame + (m, m), dtype=z.dtype)
+    diag = np.arange(nm)
+    a_ii[..., diag, diag] = 1.0 + 2 * zeta[..., None, modes] * omega[..., None, modes] * inv_s[..., None] \
+        + omega[..., None, modes] ** 2 * inv_s2[..., None]
+    for k, (o, rcols, u, eig) in res.items():
+        r = np.arange(o, o + len(rcols))
+        a_ii[..., r, r] = (1.0 / eig)[..., None, :] * inv_s2[..., None]
+    a_xi[..., :6, :nm] = np.swapaxes(participation[..., modes, :], -1, -2)[..., None, :, :]
+    a_ix = np.array(np.swapaxes(a_xi, -1, -2))
+    for c in kids:
+        z1 = _child(tree, pending.pop(c), c, b, joint_of, anchor)
+        lever = _lever(anchor, b, c)
+        z += _congruence(z1, lever)
+        k = int(attach[c])
+        if k < 0:
+            continue
+        e = np.zeros(batch + (6, m))
+        rows = rows_of[k]
+        e[..., :, np.searchsorted(modes, top.port_mode[rows])] = np.swapaxes(tree.port_shapes[..., rows, :], -1, -2)
+        if k in res:
+            o, rcols, u, _ = res[k]
+            e[..., :, o:o + len(rcols)] = u
+        e = e[..., None, :, :]
+        ze = z1[..., :, :6] @ e                                      # (..., F, n, m)
+        ze[..., 3:6, :] += np.swapaxes(lever, -1, -2) @ ze[..., :3, :]
+        a_xi += ze
+        ez = np.swapaxes(e, -1, -2) @ z1[..., :6, :]                 # (..., F, m, n); Z is not symmetric with tops
+        ez[..., :, 3:6] += ez[..., :, :3] @ lever
+        a_ix += ez
+        a_ii += np.swapaxes(e, -1, -2) @ z1[..., :6, :6] @ e
+    if check:
+        _check_pivot(a_ii, internal, b, res, n)
+    return z - a_xi @ np.linalg.solve(a_ii, a_ix)
+
+
+def _check_pivot(a_ii, internal, b, res, n):
+    """The carrier's block of the extended residual mass, after its subtree's: positive definite."""
+    pivot = a_ii.reshape((-1,) + a_ii.shape[-2:])
+    try:
+        np.linalg.cholesky(pivot)
+    except np.linalg.LinAlgError:
+        bad = next(i for i in range(len(pivot)) if np.linalg.eigvalsh(pivot[i])[0] <= 0)
+        eig, vec = np.linalg.eigh(pivot[bad])
+        cols = list(internal.mode_columns[b][1]) + [c for _, rcols, _, _ in res.values() for c in rcols]
+        where = internal.labels[int(cols[int(np.argmax(np.abs(vec[:, 0])))]) - n]
+        raise ModelError(
+            "the residual mass matrix of the extended channels is not positive definite (smallest eigenvalue "
+            f"{eig[0]:.3g}, mostly along {where!r}): a port's residual flexibility or a mode carries no mass, "
+            "or a degree of freedom has no mass or inertia") from None
