@@ -7,8 +7,8 @@ Run from the repository root::
 
 1. Build time of a chain of N flexible links of 5 modes each, each carried at the
    tip port of the previous one (``build_model``: flattening, placement, the extended
-   structured model, at G), and the singular values of the inverse model at 20
-   frequencies; sizes measured side by side, best of 3 (1 for the largest).
+   model condensed from the tips at s = inf, at G), and the singular values of the
+   inverse model at 20 frequencies; sizes measured side by side, best of 3.
 2. A 6-link arm whose links are flexible (3 modes, a port at the tip carrying the next
    link through a revolute joint): ``build_batch`` at 10,000 random configurations, then
    the inverse model's singular values at 20 frequencies for every configuration.
@@ -79,18 +79,21 @@ def run(quick: bool, sizes=None, configurations=None) -> dict:
     sizes = sizes or ((10, 100) if quick else (100, 1000))
     for n in sizes:
         sc = chain(n)
-        repeat = 3 if n <= 100 else 1
-        t_build, runs, model = best(lambda: satdyn.build_model(sc), repeat)
-        t_sv = best(lambda: model.singular_values(omega), repeat)[0] if n <= 100 else float("nan")
+        t_build, runs, model = best(lambda: satdyn.build_model(sc), 3)
+        t_sv, sv_runs, _ = best(lambda: model.singular_values(omega), 3)
         row = {"links": n, "modes": 5 * n, "build_s": t_build, "build_runs_s": runs, "sigma_s": t_sv,
-               "internal_channels": model.structure.n_internal}
+               "sigma_runs_s": sv_runs, "internal_channels": model.structure.n_internal}
         results["chain"].append(row)
         print(f"chain of {n:5d} links: build {t_build:8.3f} s (runs {', '.join(f'{r:.3f}' for r in runs)}), "
               f"sigma at 20 frequencies {t_sv:8.3f} s", flush=True)
     a, b = results["chain"][0], results["chain"][-1]
     results["chain_ratio"] = b["build_s"] / a["build_s"]
-    print(f"build time ratio {b['links']} / {a['links']} links: x{results['chain_ratio']:.1f} (target x12)")
+    results["sigma_ratio"] = b["sigma_s"] / a["sigma_s"]
+    print(f"{b['links']} / {a['links']} links: build x{results['chain_ratio']:.1f} (target x12), "
+          f"singular values x{results['sigma_ratio']:.1f}")
 
+    if configurations == 0:
+        return results
     k = configurations or (1000 if quick else 10_000)
     arm = chain(6, n_modes=3, joint=True)
     angles = np.random.default_rng(0).uniform(-90, 90, (k, 6))
@@ -113,7 +116,8 @@ if __name__ == "__main__":
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--sizes", type=int, nargs="+", help="chain lengths (default 100 1000)")
     parser.add_argument("--configurations", type=int, help="arm configurations (default 10000)")
+    parser.add_argument("--no-arm", action="store_true", help="the chains only")
     parser.add_argument("-o", "--output", default=str(ROOT / "benchmarks" / "flexible_trees.json"))
     args = parser.parse_args()
-    out = run(args.quick, args.sizes, args.configurations)
+    out = run(args.quick, args.sizes, 0 if args.no_arm else args.configurations)
     Path(args.output).write_text(json.dumps(out, indent=1) + "\n")

@@ -160,6 +160,51 @@ def test_beam_carrying_a_spinning_wheel():
     assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=1e-7)
 
 
+LINK = Beam(length=0.8, n_elements=2, E=2e7, G=8e6, rho=900.0, A=1e-2, Iy=2e-5, Iz=1.5e-5, J=2e-5,
+            rotary_inertia=True)
+
+
+@pytest.mark.parametrize("tip", ["rigid", "wheel"])
+def test_chain_of_links_condensed_from_the_tips_equals_the_fe_model(tip):
+    """Eight flexible links, each on the tip port of the previous one, turning at every link.
+
+    The direct model is condensed link by link from the tip (core/condensation.py); the FE
+    model of the whole chain is one free-free assembly. With a spinning wheel at the tip,
+    every link's dynamic mass is unsymmetric.
+    """
+    n = 8
+    rotations = [Rotation.from_euler("zx", [50.0 * (-1) ** k, 20.0 * k], degrees=True).as_matrix()
+                 for k in range(n)]
+    h_w, spin = 0.05, 150.0
+    if tip == "rigid":
+        last = {"name": "Mass", "port": "tip",
+                "body": {"type": "rigid", "mass": 3.0, "cg": [0.1, 0.05, -0.02], "inertia": _inertia(TIP_INERTIA)}}
+        last_part = {"mass": 3.0, "cg": [0.1, 0.05, -0.02], "inertia": TIP_INERTIA}
+    else:
+        last = {"name": "Wheel", "port": "tip",
+                "body": {"type": "spinner", "mass": 2.0, "spin_rate": spin, "spin_inertia": h_w,
+                         "radial_inertia": 0.03}}
+        last_part = {"mass": 2.0, "inertia": np.diag([0.03, 0.03, h_w]), "spin_momentum": h_w * spin}
+    body = flexible(LINK, [last])
+    for k in reversed(range(1, n)):
+        body = flexible(LINK, [{"name": f"Link{k + 1}", "port": "tip", "orientation": rotations[k].tolist(),
+                                "body": body}])
+    sc = spacecraft([{"name": "Link1", "anchor": [0.6, 0.1, 0.0], "orientation": rotations[0].tolist(),
+                      "body": body}])
+    parts = [Part(anchor=[0.6, 0.1, 0.0], orientation=rotations[0], beam=LINK)]
+    parts += [Part(parent=k - 1, anchor=LINK.node_positions()[-1], orientation=rotations[k], beam=LINK)
+              for k in range(1, n)]
+    parts.append(Part(parent=n - 1, anchor=LINK.node_positions()[-1], **last_part))
+    fe = tree_assembly(HUB, parts)
+    model = satdyn.build_model(sc, at=[0.3, -0.2, 0.1])
+    assert model.structure.n_internal == 12 * n
+    for s in FREQUENCIES:
+        ref = fe.direct_model(s, (0.3, -0.2, 0.1))
+        assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+        assert_allclose(inverse_response(model.structure, s)[0], np.linalg.inv(ref),
+                        atol=1e-8 * np.abs(np.linalg.inv(ref)).max())
+
+
 def test_point_outputs_equal_the_fe_nodes_response():
     sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.5, 0.0], "body": flexible(BEAM, [rigid_tip()])}])
     fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.5, 0.0], beam=BEAM),

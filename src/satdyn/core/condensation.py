@@ -36,13 +36,13 @@ of the size of one body's modes) instead of the cube of all the modes. At
 pivots ``A_xixi(inf)`` are positive definite exactly when D_e's internal block
 is: each is checked, and the first that is not is reported with its body.
 
-Z_i(s) is complex symmetric unless the subtree holds spinning tops (G/s is
-skew). Each step restores that symmetry: rounding errors that break it are
-not the perturbation of any physical tree, and a chain amplifies them (on a
-chain of 12 links of ``benchmarks/flexible_trees.py`` the unsymmetrised
-recursion loses 8 digits at 10 rad/s; symmetrised it agrees with the dense
-condensation of eq. (3) to 1e-11 on 40 links). A subtree with tops keeps its
-unsymmetric Z.
+A_xix is formed from Z_c itself, not as the transpose of A_xxi: Z_i(s) is
+not symmetric when the subtree holds spinning tops (G/s is skew), and even
+without them its rounding errors are not, and a chain amplifies a mismatch
+between the two blocks (on a chain of 12 links of
+``benchmarks/flexible_trees.py``, taking the transpose lost 8 digits at
+10 rad/s; formed as here the result agrees with the dense condensation of
+eq. (3) to 3e-12 on 12 links and 2e-10 on 40).
 """
 
 from __future__ import annotations
@@ -129,11 +129,6 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
     rows_of = _groups(np.asarray(top.port_row, dtype=int), top.n_ports)
     ports_of = _groups(np.asarray(top.port_body, dtype=int), nb)
 
-    spun = set()                                                   # bodies with a spinning top below them
-    for b in np.asarray(top.spinner_body, dtype=int):
-        while b >= 0 and int(b) not in spun:
-            spun.add(int(b))
-            b = int(top.parent[b])
     pending: dict[int, np.ndarray] = {}
     for level in reversed(top.levels):
         for b in (int(x) for x in level):
@@ -160,8 +155,6 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
             else:
                 for c in kids:
                     z += _congruence(_child(tree, pending.pop(c), c, b, joint_of, anchor), _lever(anchor, b, c))
-            if b not in spun:  # see the module's docstring: rounding must not make Z unsymmetric
-                z = 0.5 * (z + np.swapaxes(z, -1, -2))
             pending[b] = z
     z = pending.pop(0)
     if point is not None:
@@ -226,7 +219,7 @@ def _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of,
         ze = z1[..., :, :6] @ e                                      # (..., F, n, m)
         ze[..., 3:6, :] += np.swapaxes(lever, -1, -2) @ ze[..., :3, :]
         a_xi += ze
-        ez = np.swapaxes(e, -1, -2) @ z1[..., :6, :]                 # (..., F, m, n); Z is not symmetric with tops
+        ez = np.swapaxes(e, -1, -2) @ z1[..., :6, :]                 # (..., F, m, n): see the module's docstring
         ez[..., :, 3:6] += ez[..., :, :3] @ lever
         a_ix += ez
         a_ii += np.swapaxes(e, -1, -2) @ z1[..., :6, :6] @ e

@@ -487,6 +487,7 @@ class Locations(Sequence):
     def __init__(self, parent: tuple[int, ...], index: tuple) -> None:
         self._parent = parent
         self._index = index
+        self._built: dict[int, tuple] = {0: ()}
 
     def __len__(self) -> int:
         return len(self._parent)
@@ -495,14 +496,15 @@ class Locations(Sequence):
         if isinstance(b, slice):
             return tuple(self[k] for k in range(*b.indices(len(self))))
         b = range(len(self))[b]
-        parts: list = []
-        while b > 0:
-            parts.append(self._index[b])
+        todo = []
+        while b not in self._built:  # up to the first ancestor already built, then down
+            todo.append(b)
             b = self._parent[b]
-            parts.append("appendages")
-            if b > 0:
-                parts.append("body")
-        return tuple(reversed(parts))
+        for c in reversed(todo):
+            p = self._parent[c]
+            self._built[c] = (*self._built[p], "body", "appendages", self._index[c]) if p > 0 \
+                else ("appendages", self._index[c])
+        return self._built[todo[0] if todo else b]
 
     def __eq__(self, other) -> bool:
         return tuple(self) == tuple(other) if isinstance(other, Sequence) else NotImplemented
