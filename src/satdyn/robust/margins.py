@@ -34,12 +34,14 @@ from dataclasses import dataclass, field
 
 import control
 import numpy as np
+import scipy.linalg
 import scipy.optimize
 
 from ..errors import ModelError
 from ..uncertain.elements import kind_of
 from .blocks import Block, Structure
 from .frequency import response
+from .large import LARGE, _infinite, robust_stability_large
 from .mu import certified_beta, lower_bound, structured_singular_value, upper_bound
 
 __all__ = ["RobustStabilityResult", "robust_stability", "robstab", "analysis_data"]
@@ -111,7 +113,14 @@ class _Data:
         return response(self.a, self.b, self.c, self.d, omega)
 
     def m_delta(self, omega) -> np.ndarray:
-        return response(self.a, self.b[:, :self.r], self.c[:self.r], self.d[:self.r, :self.r], omega)
+        """M_zw(j w) at each frequency (rad/s); its limit D_zw at an infinite one."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        finite = np.isfinite(omega)
+        out = np.broadcast_to(self.d[:self.r, :self.r].astype(complex), (omega.size, self.r, self.r)).copy()
+        if np.any(finite):
+            out[finite] = response(self.a, self.b[:, :self.r], self.c[:self.r], self.d[:self.r, :self.r],
+                                   omega[finite])
+        return out
 
     def closed_a(self, deltas: np.ndarray) -> np.ndarray:
         """State matrix at normalised real values (one per element)."""
@@ -164,7 +173,7 @@ def initial_grid(poles: np.ndarray, points: int = 40) -> np.ndarray:
                                      np.abs(poles.imag[poles.imag > 0])]))
 
 
-def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0) -> RobustStabilityResult:
+def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0, gap: float = 5e-3) -> RobustStabilityResult:
     """The robust stability margin of an uncertain system (MATLAB's ``robstab``).
 
     Parameters
@@ -178,6 +187,11 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0) -> Ro
         Relative tolerance of the bisections (upper bound of mu, crossings).
     seed : int
         Seed of the random starting points of the mu lower bounds.
+    gap : float
+        On real structures past :data:`~satdyn.robust.large.LARGE` scalars
+        (see :mod:`satdyn.robust.large`): the relative gap between the
+        margin's bounds sought; the D/G bound at each frequency is sought
+        only below ``(1 + gap)`` times the largest bound known.
 
     Returns
     -------
@@ -186,10 +200,12 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0) -> Ro
     data = analysis_data(sys)
     poles = _check_nominal(data)
     omega = initial_grid(poles, points)
+    all_real = all(b.kind == "real" for b in data.structure.blocks)
+    if all_real and data.structure.size > LARGE:
+        return _large_result(data, poles, omega, rtol, seed, gap)
     m = data.m_delta(omega)
     ab = np.array([upper_bound(data.structure.pad(mi) / _norm(mi), data.structure, rtol=np.inf)[0] * _norm(mi)
                    for mi in m])
-    all_real = all(b.kind == "real" for b in data.structure.blocks)
     # ---- real parameters: a destabilising perturbation first (AB13MD's bound, above mu, bounds the scans);
     # the D/G bound then needs no more accuracy than the margin it brackets
     best, target = None, 0.0
@@ -217,9 +233,14 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0) -> Ro
             again = _search_real(data, m_peaks, rtol, seed, 1.0 / mu_up)
             if again is not None and (best is None or again[0] < best[0]):
                 best = again
+        # at infinite frequency: where the system is ill-posed, a pole leaves through infinity
+        alpha_inf, v_inf, ub_inf, _ = _infinite(data, 10 * rtol, seed)
+        mu_up = max(mu_up, ub_inf)
+        if np.isfinite(alpha_inf) and (best is None or alpha_inf < best[0]):
+            best = (alpha_inf, v_inf, complex("inf"))
         if best is not None:
             alpha, v, pole = best
-            w_c = abs(pole.imag)
+            w_c = abs(pole.imag) if np.isfinite(pole) else np.inf
             normalised = {p.name: float(alpha * x) for p, x in zip(data.elements, v)}
             mu_low = 1.0 / alpha
     elif mu_up > 0:
@@ -254,6 +275,20 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0) -> Ro
                                  freq[k], mu_u[k], mu_l[k], data.sys)
 
 
+def _large_result(data: _Data, poles, omega, rtol, seed, gap) -> RobustStabilityResult:
+    lower, upper, w_c, normalised, pole, freq, mu_u, mu_l = robust_stability_large(
+        data, poles, omega, rtol=rtol, seed=seed, gap=gap)
+    if np.isfinite(upper):
+        k = int(np.argmin(np.abs(freq - w_c))) if np.isfinite(w_c) else None
+        if k is not None:
+            mu_l[k] = 1.0 / upper
+    values = _physical(data, normalised, w_c)
+    sens = _sensitivity_local(data, normalised, w_c) if np.isfinite(upper) else {}
+    return RobustStabilityResult(lower, upper, float(w_c), values, normalised,
+                                 complex(pole) if pole is not None else complex("nan"), sens, freq, mu_u, mu_l,
+                                 data.sys)
+
+
 def _peaks(values: np.ndarray, most: int = 3) -> list[int]:
     """Indices of the largest local maxima (at most ``most``)."""
     v = np.concatenate([[-np.inf], values, [-np.inf]])
@@ -276,8 +311,25 @@ def _spectral_abscissa(data: _Data, deltas: np.ndarray) -> tuple[float, complex]
 def _unstable(data: _Data, deltas: np.ndarray) -> bool:
     try:
         return _spectral_abscissa(data, deltas)[0] >= 0
-    except np.linalg.LinAlgError:   # ill-posed (I - D Delta singular): count as lost
+    except np.linalg.LinAlgError:   # ill-posed (I - D Delta singular): below, the caller's range stops
         return True
+
+
+def _direct(data: _Data, v: np.ndarray) -> np.ndarray:
+    return np.concatenate([np.full(sl.stop - sl.start, x) for sl, x in zip(data.slices, v)])
+
+
+def posed_scale(data: _Data, v: np.ndarray) -> float:
+    """The smallest alpha > 0 for which ``I - D alpha Delta(v)`` is singular (inf: none).
+
+    There the system is ill-posed: a pole leaves through infinity (the limit of
+    mu at infinite frequency, ``mu(D)``), not across the imaginary axis; the
+    scans of finite crossings stop below it.
+    """
+    d = data.d[:data.r, :data.r]
+    lam = np.linalg.eigvals(d * _direct(data, v)[None, :])
+    real = lam[(np.abs(lam.imag) <= 1e-9 * np.maximum(np.abs(lam), 1e-300)) & (lam.real > 0)].real
+    return float(1.0 / real.max()) if real.size else np.inf
 
 
 def _critical_scale(data: _Data, v: np.ndarray, lo: float, hi: float, rtol: float, scan: int = 16):
@@ -285,8 +337,14 @@ def _critical_scale(data: _Data, v: np.ndarray, lo: float, hi: float, rtol: floa
 
     Stability is known below ``lo`` (the margin's lower bound); a scan of
     [lo, hi] (geometric) brackets the first loss of stability, a bisection
-    refines it.
+    refines it. Only crossings of the imaginary axis at a finite frequency
+    count: the range stops short of the scale where the system is ill-posed
+    along v (:func:`posed_scale`), where a pole would leave through infinity
+    and the abscissa be meaningless.
     """
+    hi = min(hi, posed_scale(data, v) * (1.0 - 1e-9))
+    if hi <= lo:
+        return None
     prev = lo
     for a in np.geomspace(lo, hi, scan)[1:]:
         if _unstable(data, a * v):
@@ -304,7 +362,7 @@ def _critical_scale(data: _Data, v: np.ndarray, lo: float, hi: float, rtol: floa
     try:
         pole = _spectral_abscissa(data, hi_s * v)[1]
     except np.linalg.LinAlgError:
-        pole = complex("inf")
+        return None
     return hi_s, pole
 
 
@@ -536,6 +594,30 @@ def _sensitivity(data: _Data, w_c: float, step: float = 0.25) -> dict:
         scaled[sl, :] *= 1.0 + step
         mu = structured_singular_value(scaled, data.structure, lmi=False, starts=0).upper
         out[p.name] = float(100.0 * (mu / base - 1.0) / step) if base > 0 else 0.0
+    return out
+
+
+def _sensitivity_local(data: _Data, normalised: dict, w_c: float) -> dict:
+    """The same sensitivities, to first order at the destabilising values (real parameters).
+
+    ``Delta M`` has the eigenvalue 1 there (``det(I - M Delta) = 0``); widening
+    element i's range by a factor ``1 + e`` scales its rows of M, and moves
+    that eigenvalue by ``e y^H Delta E_i M x / (y^H x)`` (x, y its right and
+    left eigenvectors, ``E_i`` the rows of element i): the relative change of
+    mu's lower bound. The sensitivities add up to 100 %. Used on the large
+    structures, where each AB13MD call of :func:`_sensitivity` takes seconds.
+    """
+    mi = data.m_delta([w_c])[0]
+    delta = np.diag(_direct(data, np.array([normalised[p.name] for p in data.elements])))
+    lam, yl, xr = scipy.linalg.eig(delta @ mi, left=True, right=True)
+    k = int(np.argmin(np.abs(lam - 1.0)))
+    x, y = xr[:, k], yl[:, k]
+    yx = np.vdot(y, x)
+    out = {}
+    for p, sl in zip(data.elements, data.slices):
+        rows = np.zeros_like(mi)
+        rows[sl, :] = mi[sl, :]
+        out[p.name] = float(100.0 * np.real(np.vdot(y, delta @ rows @ x) / yx / lam[k]))
     return out
 
 

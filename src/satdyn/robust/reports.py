@@ -33,8 +33,12 @@ def stability_report(result) -> str:
     if np.isfinite(result.upper):
         lines.append(f" -- There is a destabilizing perturbation amounting to {100 * result.upper:.4g}% of the "
                      "modeled uncertainty.")
-        lines.append(f" -- This perturbation causes an instability at the frequency "
-                     f"{result.critical_frequency:.6g} rad/seconds (pole {result.crossing_pole:.4g}).")
+        if np.isinf(result.critical_frequency):
+            lines.append(" -- This perturbation makes the system ill-posed (I - D Delta singular): a pole leaves "
+                         "the left half-plane through infinity.")
+        else:
+            lines.append(f" -- This perturbation causes an instability at the frequency "
+                         f"{result.critical_frequency:.6g} rad/seconds (pole {result.crossing_pole:.4g}).")
     lines.append(f" -- Margin bounds: lower {result.lower:.6g}, upper {result.upper:.6g}.")
     if result.destabilizing:
         lines.append(" -- Destabilizing values:")
@@ -69,16 +73,19 @@ def mu_plot(result, ax=None):
     else:
         fig = ax.figure
     w = result.frequencies
-    keep = w > 0
+    keep = (w > 0) & np.isfinite(w)
     up = result.mu_upper
     low = result.mu_lower
     ax.semilogx(w[keep], up[keep], "-", color="C0", label="upper bound")
     ok = keep & np.isfinite(low)
     if np.count_nonzero(ok) > 1:
         ax.semilogx(w[ok], low[ok], "--", color="C1", label="lower bound")
-    if np.isfinite(result.upper):
+    if np.isfinite(result.upper) and np.isfinite(result.critical_frequency):
         ax.plot([result.critical_frequency], [1.0 / result.upper], "o", color="C3",
                 label=f"lower bound (destabilizing values), {result.critical_frequency:.5g} rad/s")
+    elif np.isfinite(result.upper):
+        ax.axhline(1.0 / result.upper, ls=":", color="C3",
+                   label="lower bound (destabilizing values: ill-posed, at infinite frequency)")
     ax.set_xlabel("frequency (rad/s)")
     ax.set_ylabel("mu")
     ax.set_title(f"mu bounds: margin in [{result.lower:.4g}, {result.upper:.4g}]")

@@ -39,7 +39,7 @@ import scipy.sparse
 
 from .blocks import Structure
 
-__all__ = ["DGProgram", "certified_beta"]
+__all__ = ["DGProgram", "certified_beta", "descent"]
 
 
 def certified_beta(m: np.ndarray, d: np.ndarray, g: np.ndarray) -> float:
@@ -55,8 +55,20 @@ def certified_beta(m: np.ndarray, d: np.ndarray, g: np.ndarray) -> float:
     return float(np.sqrt(max(lam[-1], 0.0)))
 
 
-def _hermitian_basis(k: int) -> list[np.ndarray]:
-    """A real basis of the k x k Hermitian matrices (k^2 elements)."""
+def _hermitian_basis(k: int, part: str = "all") -> list[np.ndarray]:
+    """A real basis of the k x k Hermitian matrices (k^2 elements); ``part="symmetric"``: of the real
+    symmetric ones, ``"antisymmetric"``: of j times the real antisymmetric ones (the two span the rest)."""
+    if part != "all":
+        out = []
+        for a in range(k):
+            for b in range(a if part == "symmetric" else a + 1, k):
+                e = np.zeros((k, k), complex)
+                if part == "symmetric":
+                    e[a, b] = e[b, a] = 1.0
+                else:
+                    e[a, b], e[b, a] = 1j, -1j
+                out.append(e)
+        return out
     out = []
     for a in range(k):
         e = np.zeros((k, k), complex)
@@ -97,22 +109,30 @@ def _embed(x: np.ndarray) -> np.ndarray:
 
 
 class DGProgram:
-    """The Dinkelbach step of the D/G bound for one block structure (padded, square blocks)."""
+    """The Dinkelbach step of the D/G bound for one block structure (padded, square blocks).
+
+    With ``real=True`` the program is that of a real M (the frequencies 0 and
+    infinity of a real system): there the best scalings can be taken with D
+    real symmetric and G = j K, K real antisymmetric (the conjugate of a
+    solution is a solution, and the LMI is convex: their mean is one too), so
+    the inequality is a real symmetric one of side n instead of its
+    embedding of side 2n, with half the unknowns.
+    """
 
     _cache: dict = {}
 
     @classmethod
-    def of(cls, struct: Structure) -> DGProgram:
+    def of(cls, struct: Structure, real: bool = False) -> DGProgram:
         """The program of a structure (kept: its basis is built once)."""
-        if struct not in cls._cache:
+        if (struct, real) not in cls._cache:
             if len(cls._cache) > 32:
                 cls._cache.clear()
-            cls._cache[struct] = cls(struct)
-        return cls._cache[struct]
+            cls._cache[struct, real] = cls(struct, real=real)
+        return cls._cache[struct, real]
 
-    def __init__(self, struct: Structure, eps: float = 1e-6):
+    def __init__(self, struct: Structure, eps: float = 1e-6, real: bool = False):
         n = struct.size
-        self.n, self.eps = n, eps
+        self.n, self.eps, self.real = n, eps, real
         d_basis, g_basis, d_blocks = [], [], []
         for b, sl in zip(struct.blocks, struct.slices()):
             k = sl.stop - sl.start
@@ -122,18 +142,23 @@ class DGProgram:
                 e[sl, sl] = np.eye(k)
                 d_basis.append(e)
             else:
-                for small in _hermitian_basis(k):
+                for small in _hermitian_basis(k, "symmetric" if real else "all"):
                     e = np.zeros((n, n), complex)
                     e[sl, sl] = small
                     d_basis.append(e)
-                    if b.kind == "real":
+                    if b.kind == "real" and not real:
                         g_basis.append(e.copy())
+                if b.kind == "real" and real:
+                    for small in _hermitian_basis(k, "antisymmetric"):
+                        e = np.zeros((n, n), complex)
+                        e[sl, sl] = small
+                        g_basis.append(e)
             d_blocks.append((sl, first, len(d_basis), b.kind == "full"))
         self.d_basis = np.array(d_basis)
         self.g_basis = np.array(g_basis) if g_basis else np.zeros((0, n, n), complex)
         self.d_blocks = d_blocks
         self.nd, self.ng = len(d_basis), len(g_basis)
-        self._big = _svec_index(2 * n)
+        self._big = _svec_index(n if real else 2 * n)
 
     def scalings(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         d = np.tensordot(x[:self.nd], self.d_basis, axes=1)
@@ -155,13 +180,14 @@ class DGProgram:
         else:
             h = h_d
         rows, cols, w = self._big
-        big = _embed(h)[:, rows, cols] * w                      # (variables, svec length)
+        embed = (lambda x: np.real(x)) if self.real else _embed
+        big = embed(h)[:, rows, cols] * w                      # (variables, svec length)
         metric = np.eye(n, dtype=complex) if metric is None else metric
-        eye = _embed(metric[None].astype(complex))[0][rows, cols] * w
+        eye = embed(metric[None].astype(complex))[0][rows, cols] * w
         # s = b - A z in the cone: svec(t I - H(x)) >= 0
         blocks_a = [np.column_stack([big.T, -eye])]
         blocks_b = [np.zeros(big.shape[1])]
-        cones = [clarabel.PSDTriangleConeT(2 * n)]
+        cones = [clarabel.PSDTriangleConeT(n if self.real else 2 * n)]
         # trace D = n
         tr = np.zeros(nd + ng + 1)
         tr[:nd] = np.real(np.trace(self.d_basis, axis1=1, axis2=2))
@@ -182,13 +208,14 @@ class DGProgram:
                 blocks_b.append(np.array([-self.eps]))
                 cones.append(clarabel.NonnegativeConeT(1))
                 continue
-            r2, c2, w2 = _svec_index(2 * k)
-            sub = _embed(self.d_basis[lo:hi][:, sl, sl])[:, r2, c2] * w2
+            side = k if self.real else 2 * k
+            r2, c2, w2 = _svec_index(side)
+            sub = embed(self.d_basis[lo:hi][:, sl, sl])[:, r2, c2] * w2
             a = np.zeros((sub.shape[1], nd + ng + 1))
             a[:, lo:hi] = -sub.T
             blocks_a.append(a)
-            blocks_b.append(-self.eps * (_embed(np.eye(k)[None].astype(complex))[0][r2, c2] * w2))
-            cones.append(clarabel.PSDTriangleConeT(2 * k))
+            blocks_b.append(-self.eps * (embed(np.eye(k)[None].astype(complex))[0][r2, c2] * w2))
+            cones.append(clarabel.PSDTriangleConeT(side))
         a_all = np.vstack(zero_a + blocks_a)
         b_all = np.concatenate([zero_b] + blocks_b)
         cones = [clarabel.ZeroConeT(1)] + cones
@@ -220,7 +247,8 @@ class DGProgram:
             # Dinkelbach's step; where the solver stalls (far from the optimum, the scalings of the step
             # are badly conditioned) a step at a smaller trial value still gives scalings to certify
             for trial in (beta, 0.5 * beta, 0.05 * beta):
-                sol = self.step(m, trial, _metric(d))
+                metric = _metric(d)
+                sol = self.step(m, trial, metric.real if self.real and metric is not None else metric)
                 new = certified_beta(m, *sol) if sol is not None else np.inf
                 if new < beta * (1 - rtol):
                     break
@@ -232,3 +260,132 @@ class DGProgram:
             else:
                 break
         return beta, d, g
+
+
+def descent(m: np.ndarray, struct: Structure, target: float = 0.0, start=None, iters: int = 200):
+    """Scalings of a D/G bound by a quasi-Newton descent, for structures too large for the program.
+
+    Minimises the largest generalised eigenvalue lambda of ``(A(D, G), D)``
+    over ``D_i = L_i L_i^H`` and Hermitian ``G_i`` (L-BFGS): with v its
+    eigenvector (``v^H D v = 1``) and ``u = M v``, ``d lambda = tr(dD (u u^H -
+    lambda v v^H)) + tr(dG j (u v^H - v u^H))`` (the derivative of a simple
+    generalised eigenvalue). lambda is not smooth where it is multiple, so
+    the descent may stop short of the optimum: the bound is certified for the
+    scalings it ends at (:func:`certified_beta`), never claimed optimal. It
+    stops as soon as the bound is below ``target`` (the caller's question is
+    then answered) and starts from the scalings ``start = (D, G)`` if given
+    (those of a neighbouring frequency). Returns (beta, D, G).
+    """
+    import scipy.optimize
+
+    n = m.shape[0]
+    mh = m.conj().T
+    pieces, off = [], 0
+    for b, sl in zip(struct.blocks, struct.slices()):
+        k = sl.stop - sl.start
+        if b.kind == "full":
+            pieces.append(("full", sl, off, 0))
+            off += 1
+        else:
+            pieces.append(("d", sl, off, k))
+            off += 2 * k * k
+            if b.kind == "real":
+                pieces.append(("g", sl, off, k))
+                off += 2 * k * k
+    x0 = np.zeros(off)
+    for kind, sl, o, k in pieces:
+        if start is None:
+            if kind == "full":
+                x0[o] = 1.0
+            elif kind == "d":
+                x0[o:o + k * k] = np.eye(k).ravel()
+            continue
+        d0, g0 = start
+        if kind == "full":
+            x0[o] = np.sqrt(max(np.real(d0[sl, sl][0, 0]), 1e-12))
+        elif kind == "d":
+            blk = 0.5 * (d0[sl, sl] + d0[sl, sl].conj().T)
+            try:
+                ell = np.linalg.cholesky(blk)
+            except np.linalg.LinAlgError:
+                ell = np.eye(k)
+            x0[o:o + k * k], x0[o + k * k:o + 2 * k * k] = ell.real.ravel(), ell.imag.ravel()
+        else:
+            x0[o:o + k * k], x0[o + k * k:o + 2 * k * k] = g0[sl, sl].real.ravel(), g0[sl, sl].imag.ravel()
+
+    def unpack(x):
+        d = np.zeros((n, n), complex)
+        g = np.zeros((n, n), complex)
+        ls = {}
+        for kind, sl, o, k in pieces:
+            if kind == "full":
+                d[sl, sl] = x[o] ** 2 * np.eye(sl.stop - sl.start)
+            elif kind == "d":
+                ell = (x[o:o + k * k] + 1j * x[o + k * k:o + 2 * k * k]).reshape(k, k)
+                ls[sl.start] = ell
+                d[sl, sl] = ell @ ell.conj().T + 1e-12 * np.eye(k)
+            else:
+                p = (x[o:o + k * k] + 1j * x[o + k * k:o + 2 * k * k]).reshape(k, k)
+                g[sl, sl] = 0.5 * (p + p.conj().T)
+        return d, g, ls
+
+    best = [np.inf, None]
+
+    class _Done(Exception):
+        pass
+
+    def fun(x, sharp):
+        d, g, ls = unpack(x)
+        h = mh @ d @ m + 1j * (g @ m - mh @ g)
+        h = 0.5 * (h + h.conj().T)
+        try:
+            lam, vec = scipy.linalg.eigh(h, d)
+        except (np.linalg.LinAlgError, ValueError):
+            return np.inf, np.zeros_like(x)
+        top = float(lam[-1])
+        if top < best[0]:
+            best[0], best[1] = top, x.copy()
+            if top < target * target:
+                raise _Done
+        # a smooth majorant of the largest eigenvalue (log-sum-exp, sharpness relative to it)
+        tau = sharp / max(abs(top), 1e-300)
+        p = np.exp(tau * (lam - top))
+        value = top + np.log(np.sum(p)) / tau
+        p /= np.sum(p)
+        keep = p > 1e-12
+        v, lam, p = vec[:, keep], lam[keep], p[keep]
+        u = m @ v
+        w = (u * p) @ u.conj().T - (v * (p * lam)) @ v.conj().T
+        z = 1j * ((u * p) @ v.conj().T - (v * p) @ u.conj().T)
+        grad = np.zeros_like(x)
+        for kind, sl, o, k in pieces:
+            if kind == "full":
+                grad[o] = 2 * x[o] * np.real(np.trace(w[sl, sl]))
+            elif kind == "d":
+                c = 2 * w[sl, sl] @ ls[sl.start]
+                grad[o:o + k * k] = c.real.ravel()
+                grad[o + k * k:o + 2 * k * k] = c.imag.ravel()
+            else:
+                c = z[sl, sl]
+                grad[o:o + k * k] = c.real.ravel()
+                grad[o + k * k:o + 2 * k * k] = c.imag.ravel()
+        return value, grad
+
+    x = x0
+    try:
+        for sharp in SHARPNESS:
+            res = scipy.optimize.minimize(fun, x, args=(sharp,), jac=True, method="L-BFGS-B",
+                                          options={"maxiter": iters})
+            x = res.x
+    except _Done:
+        pass
+    if best[1] is None:
+        return np.inf, np.eye(n, dtype=complex), np.zeros((n, n), complex)
+    d, g, _ = unpack(best[1])
+    d, g = 0.5 * (d + d.conj().T), 0.5 * (g + g.conj().T)
+    return certified_beta(m, d, g), d, g
+
+
+#: The continuation of :func:`descent`'s smoothing: log-sum-exp of the eigenvalues with these sharpnesses
+#: (relative to the largest eigenvalue), each step starting where the smoother one stopped.
+SHARPNESS = (30.0, 300.0, 3000.0)
