@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mu import balancing, lower_bound
+from .mu import balancing, lower_bound, upper_bound
 from .scalings import DGProgram, certified_beta, descent
 
 __all__ = ["LARGE", "robust_stability_large"]
@@ -49,6 +49,10 @@ AIM = 0.3
 
 #: Structures past this many scalars (padded) take this method when all their blocks are real.
 LARGE = 24
+
+#: Up to this many scalars, a frequency where the descent stalls above the target gets the D/G program
+#: (beyond, one step of it costs from 20 s to minutes: the frequency keeps the descent's bound).
+PROGRAM = 24
 
 
 def robust_stability_large(data, poles, omega, *, rtol: float, seed, gap: float, dense: int = 240):
@@ -86,6 +90,11 @@ def robust_stability_large(data, poles, omega, *, rtol: float, seed, gap: float,
             np.full(grid.size, np.nan)
     alpha, v, pole = best
     w_c = np.inf if np.isinf(pole) else abs(pole.imag)
+    if np.isfinite(w_c):      # the crossing's frequency is one of those certified
+        at_c, _ = _sweep(struct, data.m_delta([w_c]), (1.0 + gap) / alpha, None, aim=(1.0 + AIM * gap) / alpha)
+        k = np.searchsorted(grid, w_c)
+        grid, ups = np.insert(grid, k, w_c), np.insert(ups, k, at_c[0])
+        mu_up = max(mu_up, at_c[0])
     normalised = {p.name: float(alpha * x) for p, x in zip(data.elements, v)}
     mu_low = 1.0 / alpha
     mu_up = max(mu_up, mu_low)
@@ -148,6 +157,12 @@ def _sweep(struct, m, target: float, start, cold: bool = False, aim: float | Non
         beta, db, gb = descent(mb, struct, target=aim / n, start=warm)
         if beta * n > target and warm is not None:
             b2, d2, g2 = descent(mb, struct, target=aim / n)
+            if b2 < beta:
+                beta, db, gb = b2, d2, g2
+        if beta * n > target and struct.size <= PROGRAM:
+            # the descent can stall short of the D/G bound (the largest eigenvalue is not smooth); where the
+            # program is affordable, the general upper bound (AB13MD, then Dinkelbach's iteration) settles the frequency
+            b2, d2, g2, _ = upper_bound(mb, struct, target=aim / n)
             if b2 < beta:
                 beta, db, gb = b2, d2, g2
         scal = (s[:, None] * db * s[None, :], n * s[:, None] * gb * s[None, :])

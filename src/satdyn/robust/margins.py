@@ -225,6 +225,10 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0, gap: 
         extra_u.append(u_best)
     mu_up = max(max(extra_u, default=0.0), np.max(ups))
     peaks = _peaks(ups)
+    if all_real:
+        # at infinite frequency: where the system is ill-posed, a pole leaves through infinity
+        alpha_inf, v_inf, ub_inf, _ = _infinite(data, 10 * rtol, seed)
+        mu_up = max(mu_up, ub_inf)
     # ---- a destabilising perturbation (the lower bound of mu), off the grid
     if all_real and mu_up > 0:
         if best is None or best[0] * mu_up > 1.0 + 1e-3:
@@ -233,9 +237,6 @@ def robust_stability(sys, *, points: int = 40, rtol: float = 1e-4, seed=0, gap: 
             again = _search_real(data, m_peaks, rtol, seed, 1.0 / mu_up)
             if again is not None and (best is None or again[0] < best[0]):
                 best = again
-        # at infinite frequency: where the system is ill-posed, a pole leaves through infinity
-        alpha_inf, v_inf, ub_inf, _ = _infinite(data, 10 * rtol, seed)
-        mu_up = max(mu_up, ub_inf)
         if np.isfinite(alpha_inf) and (best is None or alpha_inf < best[0]):
             best = (alpha_inf, v_inf, complex("inf"))
         if best is not None:
