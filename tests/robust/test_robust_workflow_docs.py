@@ -1,4 +1,4 @@
-"""docs/robust-workflow.md runs, and its worst-case gain agrees with sampling (a slow check: about a minute)."""
+"""docs/robust-workflow.md runs; its worst-case gain agrees with sampling and its margins with the checks (slow: ~2 min)."""
 
 import numpy as np
 import pytest
@@ -8,7 +8,7 @@ from doc_blocks import run_python_blocks
 @pytest.mark.slow
 def test_cmg_workflow_page(examples, monkeypatch, tmp_path):
     ns = run_python_blocks(examples.parent / "docs" / "robust-workflow.md", examples, tmp_path, monkeypatch,
-                           min_blocks=5)
+                           min_blocks=9)
     gain, peaks = ns["gain"], ns["peaks"]
     assert ns["stable"]
     assert gain.nominal <= gain.lower <= gain.upper <= gain.lower * (1 + 1e-3)
@@ -18,3 +18,10 @@ def test_cmg_workflow_page(examples, monkeypatch, tmp_path):
     margin = ns["margin"]
     assert 1.0 < margin.lower <= margin.upper <= margin.lower * 1.02
     assert abs(margin.crossing_pole.real) < 1e-6 * abs(margin.crossing_pole)
+    # Spacecraft1u's loop: the gap, the checks through the LFT and through the rebuilt description
+    sc = ns["sc_margin"]
+    assert 1.0 < sc.lower <= sc.upper <= sc.lower * 1.02
+    assert ns["sc_stable"]
+    assert ns["near"].real.max() < 0 < ns["past"].real.max()
+    assert ns["worst_gap"] < 1e-6
+    assert "residual mass" in ns["_printed"] and "8 rebuilt models, all stable" in ns["_printed"]
