@@ -43,22 +43,31 @@ def loewner_singular_values(f, n_points: int = 48, lo: float = -0.95, hi: float 
     return np.linalg.svd(loewner, compute_uv=False)
 
 
-def loewner_rank(f, n_points: int = 48, floor: float = 1e-10, **kw) -> int:
+def loewner_rank(f, n_points: int = 48, gap: float = 2.5, **kw) -> int:
     """The McMillan degree of ``f`` in its scalar argument: the Loewner rank (see the module).
 
-    The rank is cut at the widest gap (in decades) between consecutive singular
-    values among those that fall below ``floor`` times the largest: the values
-    of a rational matrix are exact to rounding, so its Loewner singular values
-    drop from the last genuine one (often 1e-6 to 1e-9 here: a pole far from the
-    sample points is weak) to the rounding level (1e-13 to 1e-11).
+    The values of a rational matrix are exact to rounding, so its Loewner
+    singular values drop from the last genuine one (as small as 1e-10 of the
+    largest here: a pole far from the sample points is weak) to a rounding
+    floor (1e-14 to 1e-10), which decays slowly. The rank is cut at the last
+    drop of more than ``gap`` decades between consecutive values, not counting
+    drops to exact zeros (below 1e-15 of the largest) after the first. The
+    caller checks that the cut is clear (:func:`loewner_gap`).
     """
     s = loewner_singular_values(f, n_points, **kw)
+    return _cut(s, gap)
+
+
+def _cut(s: np.ndarray, gap: float) -> int:
     if not s.size or s[0] == 0:
         return 0
-    s = np.maximum(s / s[0], 1e-16)   # below the rounding level: zero
+    s = np.maximum(s / s[0], 1e-16)
     drops = np.log10(s[:-1]) - np.log10(s[1:])
-    candidates = np.flatnonzero(s[1:] < floor)
-    return int(candidates[np.argmax(drops[candidates])] + 1) if candidates.size else s.size
+    cuts = [i + 1 for i in np.flatnonzero(drops > gap)]
+    inner = [i for i in cuts if s[i] > 1e-15]
+    if inner:
+        return inner[-1]
+    return cuts[0] if cuts else s.size
 
 
 def parameter_bound(um, name: str, quantity, others=None, n_points: int = 48) -> int:

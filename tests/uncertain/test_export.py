@@ -28,7 +28,7 @@ def close(a, b, c, d, sizes, deltas, omega):
 
 
 def normalised(p, v):
-    x = np.tan(np.deg2rad(v) / 4) if p["angle"] else v
+    x = np.tan(np.deg2rad(v) / p["angle_factor"]) if p["angle"] else v
     n = p["normalisation"]
     return (x - n["v0"]) / (n["a"] - n["c"] * x)
 
@@ -89,6 +89,7 @@ def test_npz_holds_what_the_json_holds(um, tmp_path):
     params = doc["parameters"]
     assert list(data["parameter_names"]) == [p["name"] for p in params]
     assert list(data["parameter_angle"]) == [p["angle"] for p in params]
+    assert list(data["parameter_angle_factor"]) == [p["angle_factor"] for p in params]
     for key in ("nominal", "low", "high"):
         assert list(data[f"parameter_{key}"]) == [p[key] for p in params]
     for key in ("v0", "a", "c"):
@@ -121,7 +122,7 @@ def test_matlab_lines_normalise_as_satdyn_does_angles_included(tmp_path):
     lines = _matlab_block(docs)
     assert lines[1:] == _matlab_block(export.__doc__)[1:]     # the docs and the docstring say the same
     formula = next(x for x in lines if x.startswith("d = (u"))[len("d = "):]
-    angle = next(x for x in lines if "theta = 4*atand(" in x).split("theta = ")[1].split(" deg")[0]
+    angle = next(x for x in lines if "theta = p.angle_factor*atand(" in x).split("theta = ")[1].split(" deg")[0]
     assert "d = ureal(p.name, 0, 'Range', [-1 1])" in "\n".join(lines)
     src = (satdyn.EXAMPLES / "Spacecraft2.yaml").read_text(encoding="utf-8")
     src = src.replace("angle: 10}   # tilt", "angle: {name: tilt, nominal: 10, plusminus: 5}}   # tilt", 1)

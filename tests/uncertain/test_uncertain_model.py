@@ -159,8 +159,8 @@ def test_documented_repetition_counts(examples):
     u = {"appendages[0].joint.angle": UncertainReal(name="q", nominal=10, plusminus=20),
          "hub.mass": UncertainReal(name="m", nominal=100, percentage=10)}
     sc = sc.model_copy(update={"uncertain": u})
-    assert uncertain_model(sc, at="O").lft("inverse").counts == {"q": 16, "m": 3}
-    assert uncertain_model(sc).lft("inverse").counts == {"q": 24, "m": 9}
+    assert uncertain_model(sc, at="O").lft("inverse").counts == {"q": 8, "m": 3}
+    assert uncertain_model(sc).lft("inverse").counts == {"q": 12, "m": 9}
     um = uncertain_model(examples / "Spacecraft1u.yaml")
     assert um.lft("inverse").counts == {"MB_m": 9, "SA1_Px": 4, "SA1_Py": 4, "SA1_m": 9, "SA1_CGx": 6,
                                         "SA2_Py": 4, "SA2_Pz": 4, "SA2_m": 9, "SA2_CGy": 4}

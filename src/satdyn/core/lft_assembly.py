@@ -2,7 +2,7 @@
 
 Some numbers of the flattened tree are given as scalar LFTs of normalised
 parameters (an uncertain mass, anchor coordinate, modal frequency, or the
-variable ``t = tan(theta/4)`` of an uncertain joint angle); the model is then
+variable ``t = tan(theta/k)``, k = 2 or 4, of an uncertain joint angle); the model is then
 assembled with LFT algebra (:mod:`satdyn.core.lft`) along the same route as
 the guide's chapter 2, so that it is exactly the model built at any value of
 the parameters:
@@ -50,13 +50,17 @@ class SymbolicData:
     local : LocalData
         Nominal values, without batch dimensions.
     slots : mapping of (array name, index tuple) to Lft
-        The uncertain numbers. ``("joint_angle", (b,))`` holds ``t = tan(theta/4)``
+        The uncertain numbers. ``("joint_angle", (b,))`` holds ``t = tan(theta/k)``
         of the angle instead of the angle.
+    angle_factors : mapping of body index to int
+        k of each uncertain joint angle's ``t = tan(theta/k)``: 2 or 4 (default 4).
     """
 
-    def __init__(self, local: LocalData, slots: Mapping[tuple[str, tuple], Lft]):
+    def __init__(self, local: LocalData, slots: Mapping[tuple[str, tuple], Lft],
+                 angle_factors: Mapping[int, int] | None = None):
         self.local = local
         self.slots = dict(slots)
+        self.angle_factors = dict(angle_factors or {})
 
     def scalar(self, name: str, index: tuple) -> Lft:
         x = self.slots.get((name, tuple(index)))
@@ -84,17 +88,18 @@ def skew(v: Lft) -> Lft:
     return combination(np.zeros((3, 3)), [(v[k:k + 1, 0:1], _E[k]) for k in range(3)])
 
 
-def _rotation(axis: np.ndarray, t: Lft) -> Lft:
-    """Rot(axis, theta) with t = tan(theta/4): the square of the Cayley transform C(t).
+def _rotation(axis: np.ndarray, t: Lft, factor: int = 4) -> Lft:
+    """Rot(axis, theta) of t = tan(theta/k): the Cayley transform C(t) (k = 2), or its square (k = 4).
 
     ``C(t) = (1 - t K)^-1 (1 + t K) = 2 (1 - t K)^-1 - 1`` is the rotation by
-    theta/2 about the unit axis (K its cross-product matrix): t appears
-    rank(K) = 2 times in C, 4 times in the rotation, and the range of theta
-    may cross 180 deg (only 360 deg is singular).
+    2 atan(t) about the unit axis (K its cross-product matrix): t appears
+    rank(K) = 2 times in C, the fewest a rotation allows (it is not affine in
+    any variable). With k = 4 it appears 4 times, and the range of theta may
+    cross 180 deg (only 360 deg is singular).
     """
     k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    half = 2.0 * combination(np.eye(3), [(t, -k)]).inv() - np.eye(3)
-    return half @ half
+    cayley = 2.0 * combination(np.eye(3), [(t, -k)]).inv() - np.eye(3)
+    return cayley if factor == 2 else cayley @ cayley
 
 
 def _transport(v: Lft | None, v_skew: Lft | None = None) -> Lft:
@@ -123,7 +128,8 @@ class _Placed:
                 t = data.slots.get(("joint_angle", (b,)))
                 if topology.revolute[b] or t is not None or local.joint_angle[b] != 0:   # locked joints too
                     axis = local.joint_axis[b]
-                    rot = _rotation(axis, t) if t is not None else constant(rotations(axis, local.joint_angle[b]))
+                    rot = (_rotation(axis, t, data.angle_factors.get(b, 4)) if t is not None
+                           else constant(rotations(axis, local.joint_angle[b])))
                     frame = frame @ rot
                 self.rotation[b] = (self.rotation[p] @ frame).reduced()
                 self.anchor[b] = (self.anchor[p] + self.rotation[p] @ data.array("anchor", (b,), (3, 1))).reduced()

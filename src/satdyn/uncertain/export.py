@@ -3,7 +3,7 @@
 The JSON document (``"format": "satdyn-lft-1"``)::
 
     {"format": "satdyn-lft-1", "name": str, "channels": [labels in model order],
-     "parameters": [{"name", "nominal", "low", "high", "angle": bool,
+     "parameters": [{"name", "nominal", "low", "high", "angle": bool, "angle_factor": k,
                      "normalisation": {"v0", "a", "c"}, "paths": [field paths]}],
      "direct":  {"A", "B", "C", "D", "blocks": [{"name", "size"}]},
      "inverse": {...}}
@@ -13,17 +13,18 @@ its first ``sum(size)`` inputs and outputs are the Delta channels, block by
 block in the order of ``blocks``, then the model's own inputs and outputs (in
 the order of ``channels``). The model is ``F_u(M, Delta)`` with ``Delta =
 blkdiag(d_k eye(size_k))`` and the normalised parameters ``d = (v - v0) / (a
-- c v)``, ``v`` the parameter's value (``tan(theta/4)``, theta in degrees
-converted to radians, for an angle). In MATLAB, with the Robust Control
-Toolbox::
+- c v)``, ``v`` the parameter's value (``tan(theta/k)`` for an angle, theta
+in degrees converted to radians, k = ``angle_factor``: 2, or 4 for a range
+that reaches 180 deg; 0 for the other parameters). In MATLAB, with the
+Robust Control Toolbox::
 
     load out.mat                       % inverse, direct, parameters
     M = ss(inverse.A, inverse.B, inverse.C, inverse.D);
     blocks = {};
     for k = 1:numel(inverse.block_names)
         p = parameters(k);             % the same order as the blocks
-        if p.angle                     % an angle enters as tan(theta/4): its normalised value is the ureal
-            d = ureal(p.name, 0, 'Range', [-1 1]);   % theta = 4*atand((p.v0 + p.a*d)/(1 + p.c*d)) deg
+        if p.angle                     % an angle enters as tan(theta/k): its normalised value is the ureal
+            d = ureal(p.name, 0, 'Range', [-1 1]);   % theta = p.angle_factor*atand((p.v0 + p.a*d)/(1 + p.c*d)) deg
         else
             u = ureal(p.name, p.nominal, 'Range', [p.low p.high]);
             d = (u - p.v0) / (p.a - p.c*u);
@@ -57,7 +58,8 @@ def _parameters(umodel) -> list[dict]:
     for p in umodel.parameters:
         v0, a, c = p._coefficients()
         out.append({"name": p.name, "nominal": p.nominal, "low": p.low, "high": p.high, "angle": p.angle,
-                    "normalisation": {"v0": v0, "a": a, "c": c}, "paths": list(p.paths)})
+                    "angle_factor": p.angle_factor, "normalisation": {"v0": v0, "a": a, "c": c},
+                    "paths": list(p.paths)})
     return out
 
 
@@ -79,15 +81,15 @@ def write_lft(umodel, path: str | Path) -> Path:
 
     ``.json``: the ``satdyn-lft-1`` document. ``.mat``: structs ``direct`` and
     ``inverse`` (fields A, B, C, D, ``block_names`` (cell), ``block_sizes``),
-    a struct array ``parameters`` (name, nominal, low, high, angle, v0, a, c)
+    a struct array ``parameters`` (name, nominal, low, high, angle, angle_factor, v0, a, c)
     and a cell array ``channels``; the module docstring shows the MATLAB
     lines that rebuild the ``uss`` (an angle's normalised value is itself
-    the ``ureal``: ``d = (u - v0) / (a - c u)`` holds for ``u = tan(theta/4)``,
+    the ``ureal``: ``d = (u - v0) / (a - c u)`` holds for ``u = tan(theta/k)``,
     not for theta in degrees). ``.npz``, the JSON's content as arrays:
     ``format``, ``name``, ``channels``, ``direct_A`` ... ``inverse_D``,
     ``direct_block_names``, ``direct_block_sizes`` ..., ``parameter_names``,
     ``parameter_nominal``, ``parameter_low``, ``parameter_high``,
-    ``parameter_angle``, ``parameter_v0``, ``parameter_a``, ``parameter_c``,
+    ``parameter_angle``, ``parameter_angle_factor``, ``parameter_v0``, ``parameter_a``, ``parameter_c``,
     and the field paths: ``parameter_paths`` (all of them, parameter after
     parameter) with ``parameter_path_counts`` (how many each has).
 
@@ -120,7 +122,8 @@ def write_lft(umodel, path: str | Path) -> Path:
         arrays["parameter_path_counts"] = np.array([len(p["paths"]) for p in params], dtype=int)
         np.savez(path, format=np.array(LFT_FORMAT), name=np.array(umodel.nominal.name),
                  channels=np.array(umodel.channels), parameter_names=np.array([p["name"] for p in params]),
-                 parameter_angle=np.array([p["angle"] for p in params]), **arrays)
+                 parameter_angle=np.array([p["angle"] for p in params]),
+                 parameter_angle_factor=np.array([p["angle_factor"] for p in params], dtype=int), **arrays)
         return path
     import scipy.io
 
@@ -131,8 +134,10 @@ def write_lft(umodel, path: str | Path) -> Path:
                    "block_sizes": np.array([float(b["size"]) for b in m["blocks"]]).reshape(-1, 1)}
             for name, m in models.items()}
     records = np.array([tuple([p["name"], p["nominal"], p["low"], p["high"], float(p["angle"]),
-                               *(p["normalisation"][k] for k in ("v0", "a", "c"))]) for p in params],
-                       dtype=[(k, object) for k in ("name", "nominal", "low", "high", "angle", "v0", "a", "c")])
+                               float(p["angle_factor"]), *(p["normalisation"][k] for k in ("v0", "a", "c"))])
+                        for p in params],
+                       dtype=[(k, object) for k in ("name", "nominal", "low", "high", "angle", "angle_factor",
+                                                    "v0", "a", "c")])
     scipy.io.savemat(path, {**mats, "parameters": records.reshape(1, -1), "channels": cell(list(umodel.channels)),
                             "name": umodel.nominal.name}, oned_as="column")
     return path

@@ -37,13 +37,15 @@ def symbolic_data(umodel) -> tuple:
     for k, p in enumerate(umodel.parameters):
         for path in p.paths:
             _assign(topology, marker, parse_path(path), float(k + 1))
-    slots = {}
+    slots, factors = {}, {}
     for k, p in enumerate(umodel.parameters):
         x = p.lft()
         for name in LocalData.CORE:
             for index in np.argwhere(getattr(marker, name) == k + 1):
                 slots[(name, tuple(int(i) for i in index))] = x
-    return topology, SymbolicData(local, slots)
+                if name == "joint_angle":
+                    factors[int(index[0])] = p.angle_factor
+    return topology, SymbolicData(local, slots, factors)
 
 
 def _point(umodel, topology, data, placed, mass_props) -> Lft:

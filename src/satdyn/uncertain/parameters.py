@@ -6,10 +6,13 @@ the parameter is affine for a range centred on the nominal value and
 bilinear otherwise, ``v(d) = (v0 + a d) / (1 + c d)`` with ``v(-1) = low``
 and ``v(1) = high``, so that it stays an LFT with one repetition.
 
-An uncertain *angle* (a joint's tilt) goes through ``t = tan(theta / 4)``: the
-rotation is a rational function of t (``sin theta = 4t(1 - t^2)/(1 + t^2)^2``,
-``1 - cos theta = 8t^2/(1 + t^2)^2``), so the models stay LFTs in d, and d
-maps to t as above. Samples are drawn uniformly in the parameter's own range
+An uncertain *angle* (a joint's tilt) goes through ``t = tan(theta / k)``: the
+rotation is a rational function of t, so the models stay LFTs in d, and d
+maps to t as above. ``k = 2`` (``sin theta = 2t/(1 + t^2)``, ``1 - cos theta =
+2t^2/(1 + t^2)``: the Cayley transform, degree 2 in t) when the range stays
+within one turn that does not reach +-180 deg, which halves the angle's
+repetitions; ``k = 4`` otherwise (a range across 180 deg: only 360 deg is
+singular then). Samples are drawn uniformly in the parameter's own range
 (degrees for angles).
 """
 
@@ -38,7 +41,7 @@ class Parameter(Arithmetic):
     paths : tuple of str
         Field paths of every occurrence in the description.
     angle : bool
-        A joint angle (deg), normalised through tan(theta/4).
+        A joint angle (deg), normalised through tan(theta/k) (:attr:`angle_factor`).
     """
 
     spec: UncertainReal
@@ -62,9 +65,21 @@ class Parameter(Arithmetic):
     def high(self) -> float:
         return self.spec.high
 
+    @property
+    def angle_factor(self) -> int:
+        """k of an angle's variable ``tan(theta/k)``: 2 when [low, high] avoids every odd multiple of 180 deg, else 4.
+
+        0 for a parameter that is not an angle.
+        """
+        if not self.angle:
+            return 0
+        turn = np.floor((self.low + 180.0) / 360.0)     # low in [360 turn - 180, 360 turn + 180)
+        inside = self.low > 360.0 * turn - 180.0 and self.high < 360.0 * turn + 180.0
+        return 2 if inside else 4
+
     def _variable(self, value):
         value = np.asarray(value, dtype=float)
-        return np.tan(np.deg2rad(value) / 4.0) if self.angle else value
+        return np.tan(np.deg2rad(value) / self.angle_factor) if self.angle else value
 
     def _coefficients(self) -> tuple[float, float, float]:
         """v0, a, c of ``v(d) = (v0 + a d) / (1 + c d)`` in the LFT variable v."""
@@ -83,10 +98,16 @@ class Parameter(Arithmetic):
         v0, a, c = self._coefficients()
         d = np.asarray(d, dtype=float)
         v = (v0 + a * d) / (1.0 + c * d)
-        return np.rad2deg(4.0 * np.arctan(v)) if self.angle else v
+        if not self.angle:
+            return v
+        k = self.angle_factor
+        theta = np.rad2deg(k * np.arctan(v))
+        if k == 2:   # arctan's branch gives (-180, 180) deg: put the angle in the turn of the range
+            theta = theta + 360.0 * np.floor((self.low + 180.0) / 360.0)
+        return theta
 
     def lft(self) -> lft.Lft:
-        """The LFT variable (the value, or tan(theta/4) for an angle) as a 1x1 LFT of d."""
+        """The LFT variable (the value, or tan(theta/k) for an angle, see :attr:`angle_factor`) as a 1x1 LFT of d."""
         v0, a, c = self._coefficients()
         return lft.parameter(self.name, v0, a, c)
 
