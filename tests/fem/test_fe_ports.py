@@ -175,8 +175,17 @@ def test_python_and_yaml_build_the_same_body(folder):
      r"ports\[0\]\.nme: unknown key 'nme' \(did you mean 'name'\?\)"),
     ("{type: beam, length: 2, mass_per_length: 1, EA: 1e7, EIy: 100, EIz: {nominal: 100, percentage: 10}, GJ: 50}",
      r"appendages\[0\]\.body\.EIz: an uncertain value is not taken here: the modes are computed from numbers"),
-    ("{type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, rho: 2700, ports: []}",
-     r"appendages\[0\]\.body\.ports: the built-in plate has no ports"),
+    ("{type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, rho: 2700, elements: [2, 2], "
+     "ports: [{name: c, at: [1.2, 0.1]}, {name: d, at: [0.5, -0.3]}]}",
+     r"ports\[0\]\.at: must be on the plate: 0 < x <= length = 1, \|y\| <= width / 2 = 0\.25 \(m, from P in the "
+     r"plate frame\); got \[1\.2, 0\.1\]\n.*ports\[1\]\.at: must be on the plate.*got \[0\.5, -0\.3\]"),
+    ("{type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, rho: 2700, ports: [{name: c, at: 1}]}",
+     r"ports\[0\]\.at: on a plate is \[x, y\], the port's point in the plate frame from P \(m\); got 1"),
+    ("{type: beam, length: 2, mass_per_length: 1, EA: 1e7, EIy: 100, EIz: 100, GJ: 50, ports: [{name: t, at: [1, 0]}]}",
+     r"ports\[0\]\.at: on a beam is the abscissa of the port along the beam \(one number, m\); got \[1\.0, 0\.0\]"),
+    ("{type: plate, length: 1, width: 0.5, thickness: 0.002, E: 70e9, nu: 0.3, rho: 2700, ports: [{name: c, grid: 4}]}",
+     r"ports\[0\]\.at: is required \(\[x, y\] of the port on the plate, m from P\)\n.*ports\[0\]\.grid: is for FE "
+     r"results; a port of the plate is given by 'at'"),
     ("{type: flexible, modes: {file: cantilever.f06, bdf: cantilever.bdf}, ports: [{name: tip, grid: 21}], "
      "appendages: [{name: M, port: tipp, body: {type: rigid, mass: 1, inertia: {xx: 1, yy: 1, zz: 1}}}]}",
      r"appendages\[0\]\.port: no port named 'tipp'"),

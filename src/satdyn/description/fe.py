@@ -161,8 +161,10 @@ class PortSpec(_Spec):
     name: Annotated[str, Field(min_length=1)]
     grid: Annotated[int, Field(ge=1)] | None = Field(
         default=None, description="FE results: the grid C (its position from the deck, its shapes from the results).")
-    at: _Positive | None = Field(default=None,
-                                 description="Built-in beam: the abscissa of C along the beam, from P (m).")
+    at: Union[_Positive, Annotated[list[Annotated[float, Field(allow_inf_nan=False)]],
+                                   Field(min_length=2, max_length=2)]] | None = Field(
+        default=None, description="Built-in beam: the abscissa of C along the beam, from P (m); built-in plate: "
+                                  "[x, y] of C in the plate frame, from P (m).")
     flexibility: _Matrix6 | None = Field(
         default=None, description="FE results: the static flexibility of the body clamped at P, at C (6 x 6).")
 
@@ -238,13 +240,17 @@ class PlateSpec(_Spec):
     modes: Union[Annotated[int, Field(ge=1)], ModeSelection] = Field(
         default_factory=ModeSelection, description="The number of modes kept, or a selection with damping.")
 
-    def modal_data(self) -> tuple[ModalData, ModeSelection]:
+    def modal_data(self, points: Sequence[Sequence[float]] = ()) -> tuple[ModalData, ModeSelection]:
+        modal, selection = self.all_modes(points)
+        return selection.apply(modal), selection
+
+    def all_modes(self, points: Sequence[Sequence[float]] = ()) -> tuple[ModalData, ModeSelection]:
         from ..fem.plate import plate_modal_data
 
         selection = self.modes if isinstance(self.modes, ModeSelection) else ModeSelection(count=self.modes)
         modal = plate_modal_data(self.length, self.width, self.thickness, E=self.E, nu=self.nu, rho=self.rho,
-                                 elements=tuple(self.elements))
-        return selection.apply(modal), selection
+                                 elements=tuple(self.elements), points=points)
+        return modal, selection
 
 
 def is_fe_body(value: Any) -> bool:
@@ -280,8 +286,6 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
             return None, [((extra[0],), "a flexible body read from a file takes only 'type', 'modes', 'ports' and "
                            "'appendages' (its mass, centre of mass and inertia come from the file's grid point "
                            "weight generator)", None)]
-    if spec_type is PlateSpec and "ports" in value:
-        return None, [(("ports",), "the built-in plate has no ports (use FE results with grids, or a beam)", None)]
     uncertain = [k for k, v in value.items() if isinstance(v, dict) and "nominal" in v]
     if uncertain:
         return None, [((k,), "an uncertain value is not taken here: the modes are computed from numbers (give the "
@@ -297,20 +301,29 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
                       for e in err.errors()]
     wrong = []
     for i, p in enumerate(ports):
-        if spec_type is BeamSpec:
+        if spec_type in (BeamSpec, PlateSpec):
+            what = "beam" if spec_type is BeamSpec else "plate"
             if p.at is None:
-                wrong.append((("ports", i, "at"), "is required (the abscissa of the port along the beam, m)", None))
+                wrong.append((("ports", i, "at"), "is required (the abscissa of the port along the beam, m)"
+                              if what == "beam" else "is required ([x, y] of the port on the plate, m from P)", None))
+            elif what == "beam" and isinstance(p.at, list):
+                wrong.append((("ports", i, "at"), "on a beam is the abscissa of the port along the beam (one "
+                                                  "number, m)", p.at))
+            elif what == "plate" and not isinstance(p.at, list):
+                wrong.append((("ports", i, "at"), "on a plate is [x, y], the port's point in the plate frame "
+                                                  "from P (m)", p.at))
             if p.grid is not None:
-                wrong.append((("ports", i, "grid"), "is for FE results; a port of the beam is given by 'at'", p.grid))
+                wrong.append((("ports", i, "grid"), f"is for FE results; a port of the {what} is given by 'at'",
+                               p.grid))
             if p.flexibility is not None:
-                wrong.append((("ports", i, "flexibility"), "is computed for the beam (its static flexibility at "
-                                                           "the port)", None))
+                wrong.append((("ports", i, "flexibility"), f"is computed for the {what} (its static flexibility "
+                                                           "at the port)", None))
         else:
             if p.grid is None:
                 wrong.append((("ports", i, "grid"), "is required (the grid of the FE model at the port)", None))
             if p.at is not None:
-                wrong.append((("ports", i, "at"), "is for the built-in beam; a port of FE results is given by "
-                                                  "'grid'", p.at))
+                wrong.append((("ports", i, "at"), "is for the built-in beam and plate; a port of FE results is "
+                                                  "given by 'grid'", p.at))
     if wrong:
         return None, wrong
     try:
@@ -330,7 +343,14 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
             full, selection = spec.all_modes([p.at for p in ports])
             modal = selection.apply(full)
         elif isinstance(spec, PlateSpec):
-            modal, selection = spec.modal_data()
+            half = spec.width / 2
+            outside = [(("ports", i, "at"), f"must be on the plate: 0 < x <= length = {spec.length:g}, "
+                                            f"|y| <= width / 2 = {half:g} (m, from P in the plate frame)", p.at)
+                       for i, p in enumerate(ports) if not (0 < p.at[0] <= spec.length and abs(p.at[1]) <= half)]
+            if outside:
+                return None, outside
+            full, selection = spec.all_modes([p.at for p in ports])
+            modal = selection.apply(full)
         else:
             path = open_file(spec.modes.file, ("modes", "file"))
             bdf = open_file(spec.modes.bdf, ("modes", "bdf")) if spec.modes.bdf else None
@@ -349,7 +369,7 @@ def expand_fe_body(value: dict, open_file: Callable[[str, tuple], Path]) -> tupl
     found, body["ports"] = [], []
     for i, p in enumerate(ports):
         try:
-            if full is not None:   # the beam: the grid placed at the abscissa; statics exact at C
+            if full is not None:   # the beam, the plate: a grid placed at the point; statics exact at C
                 grid = full.point_ids[i]
                 flexibility = full.flexibility_at(grid) if modal.count < full.count else None
             else:

@@ -12,6 +12,8 @@ plate (thickness included).
 
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
 
 from ..errors import FEError
@@ -56,7 +58,8 @@ def _element(dx, dy, bending, mass_per_area):
 
 
 def plate_modal_data(length: float, width: float, thickness: float, *, E: float, nu: float, rho: float,
-                     elements: tuple[int, int] = (12, 6), count: int | None = None) -> ModalData:
+                     elements: tuple[int, int] = (12, 6), count: int | None = None,
+                     points: Sequence[Sequence[float]] = ()) -> ModalData:
     """Modal data at P of a uniform rectangular plate clamped along its edge x_a = 0.
 
     Parameters
@@ -69,12 +72,20 @@ def plate_modal_data(length: float, width: float, thickness: float, *, E: float,
         Elements along x_a and y_a.
     count : int, optional
         Number of modes kept (the lowest); all by default.
+    points : sequence of (x, y)
+        Points of the plate, from P in the plate frame (m, 0 < x <= length,
+        |y| <= width / 2), where ports are wanted: the mesh lines x = const and
+        y = const through each are added (the mesh stays a grid of rectangles), and
+        ``ModalData.point_ids`` gives their grids, ``ModalData.flexibility_at`` their
+        static flexibility (the bending DOFs w, theta_x, theta_y; the in-plane DOFs
+        are rigid in this model and have none).
 
     Returns
     -------
     ModalData
         Grids numbered row by row from the corner (0, -width/2): grid
-        ``1 + i + j (nx + 1)`` at x = i dx, y = -width/2 + j dy.
+        ``1 + i + j (nx + 1)`` at the i-th mesh line in x and the j-th in y
+        (x = i dx, y = -width/2 + j dy when no points are asked).
 
     Examples
     --------
@@ -91,21 +102,32 @@ def plate_modal_data(length: float, width: float, thickness: float, *, E: float,
     nx, ny = (int(e) for e in elements)
     if nx < 1 or ny < 1:
         raise FEError(f"plate: elements: must be >= 1 each; got {elements}")
-    dx, dy = length / nx, width / ny
+    points = np.asarray(points, dtype=float).reshape(-1, 2)
+    off = [p.tolist() for p in points if not (0 < p[0] <= length and abs(p[1]) <= width / 2)]
+    if off:
+        raise FEError(f"plate: points: must be on the plate (0 < x <= length = {length:g}, |y| <= width / 2 = "
+                      f"{width / 2:g}, m from P); got {off}")
+    lines_x = _lines(np.arange(nx + 1) * (length / nx), points[:, 0], length)
+    lines_y = _lines(-width / 2 + np.arange(ny + 1) * (width / ny), points[:, 1], width)
+    nx, ny = len(lines_x) - 1, len(lines_y) - 1
     d = E * thickness**3 / (12 * (1 - nu**2))
     bending = d * np.array([[1.0, nu, 0.0], [nu, 1.0, 0.0], [0.0, 0.0, (1 - nu) / 2]])
-    ke, me = _element(dx, dy, bending, rho * thickness)
+    elements_of: dict = {}   # one element matrix per size of rectangle
     n_nodes = (nx + 1) * (ny + 1)
     k = np.zeros((6 * n_nodes, 6 * n_nodes))
     m = np.zeros_like(k)
     for j in range(ny):
         for i in range(nx):
+            size = (lines_x[i + 1] - lines_x[i], lines_y[j + 1] - lines_y[j])
+            if size not in elements_of:
+                elements_of[size] = _element(*size, bending, rho * thickness)
+            ke, me = elements_of[size]
             corners = [i + j * (nx + 1), i + 1 + j * (nx + 1), i + 1 + (j + 1) * (nx + 1), i + (j + 1) * (nx + 1)]
             dofs = np.array([6 * c + q for c in corners for q in (2, 3, 4)])
             k[np.ix_(dofs, dofs)] += ke
             m[np.ix_(dofs, dofs)] += me
-    xs = np.tile(np.arange(nx + 1) * dx, ny + 1)
-    ys = np.repeat(-width / 2 + np.arange(ny + 1) * dy, nx + 1)
+    xs = np.tile(lines_x, ny + 1)
+    ys = np.repeat(lines_y, nx + 1)
     positions = np.column_stack([xs, ys, np.zeros(n_nodes)])
     fixed = [6 * node + q for node in np.flatnonzero(xs == 0.0) for q in range(6)]
     mass = rho * length * width * thickness
@@ -113,4 +135,20 @@ def plate_modal_data(length: float, width: float, thickness: float, *, E: float,
     from ..core.assembly import rigid_mass_matrix
 
     d_p = rigid_mass_matrix(mass, np.array([length / 2, 0.0, 0.0]), inertia)
-    return clamped_modal_data(k, m, positions, fixed, count=count, rigid_mass=d_p)
+    point_ids = tuple(1 + int(np.searchsorted(lines_x, x)) + int(np.searchsorted(lines_y, y)) * (nx + 1)
+                      for x, y in (_snap(p, lines_x, lines_y) for p in points))
+    return clamped_modal_data(k, m, positions, fixed, count=count, rigid_mass=d_p, point_ids=point_ids)
+
+
+def _lines(uniform: np.ndarray, extra: np.ndarray, size: float) -> np.ndarray:
+    """The mesh lines: the uniform ones and those through the points (a point within 1e-9 of the
+    plate's size of a line is on it, so that no sliver element is made)."""
+    lines = list(uniform)
+    for v in extra:
+        if np.min(np.abs(np.asarray(lines) - v)) > 1e-9 * size:
+            lines.append(float(v))
+    return np.array(sorted(lines))
+
+
+def _snap(point, lines_x, lines_y) -> tuple[float, float]:
+    return (lines_x[np.argmin(np.abs(lines_x - point[0]))], lines_y[np.argmin(np.abs(lines_y - point[1]))])
