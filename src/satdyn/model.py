@@ -188,6 +188,7 @@ class Model:
                 names += [f"{ids[body]}_deta{k + 1}" for k in range(len(idx))]
             for body in self.tree.spinner_body:
                 names += [f"{ids[body]}_gyro_x", f"{ids[body]}_gyro_y"]
+            names += [f"joint_{what}_{self._joint_ids[j]}" for j, what in structured.spring_states]
             internal = [identifier(label) for label in getattr(self.structure, "internal_labels", ())]
             names += [f"q_{i}" for i in internal] + [f"dq_{i}" for i in internal]
             return tuple(names)

@@ -136,6 +136,37 @@ def test_beam_carrying_a_revolute_joint_and_a_rigid_body():
     assert model.channels[-1] == "Joint: Arm/Beam"
 
 
+@pytest.mark.parametrize("k, c", [(40.0, 0.0), (0.0, 0.8), (40.0, 0.8)])
+def test_beam_carrying_a_sprung_joint_and_a_rigid_body(k, c):
+    """A torsion spring and/or a damper across the joint on the beam's tip: the FE model has them
+    on the joint angle's stiffness and damping; satdyn in parallel with the actuator."""
+    axis = np.array([0.0, 0.6, 0.8])
+    sc = spacecraft([{"name": "Beam", "anchor": [1.0, 0.0, 0.0], "body": flexible(BEAM, [
+        {"name": "Arm", "port": "tip",
+         "joint": {"type": "revolute", "axis": axis.tolist(), "stiffness": k, "damping": c},
+         "body": {"type": "rigid", "mass": 4.0, "cg": [0.4, 0.1, 0.0], "inertia": _inertia(TIP_INERTIA)}}])}])
+    fe = tree_assembly(HUB, [Part(anchor=[1.0, 0.0, 0.0], beam=BEAM),
+                             Part(parent=0, anchor=BEAM.node_positions()[-1], joint_axis=axis, mass=4.0,
+                                  cg=[0.4, 0.1, 0.0], inertia=TIP_INERTIA, joint_stiffness=k, joint_damping=c)])
+    at = (0.3, -0.2, 0.1)
+    model = satdyn.build_model(sc, at=list(at))
+    for s in FREQUENCIES:
+        ref = fe.direct_model(s, at)
+        assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
+        assert_allclose(model.direct_model()(s), ref, atol=1e-8 * np.abs(ref).max())
+        assert_allclose(model.inverse_model()(s), np.linalg.inv(ref), atol=1e-8 * np.abs(np.linalg.inv(ref)).max())
+    # the free-free poles: the FE model's first-order eigenvalues (rigid modes and the free joint's at 0 dropped)
+    fe_poles = fe.poles()
+    fe_poles = np.sort_complex(fe_poles[np.abs(fe_poles) > 1e-3])
+    poles = np.linalg.eigvals(model.inverse_model().A)
+    poles = np.sort_complex(poles[np.abs(poles) > 1e-3])
+    assert len(poles) == len(fe_poles)
+    assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=1e-8)
+    assert len(model.state_names) == model.inverse_model().nstates
+    assert [n for n in model.state_names if n.startswith("joint_")] == (
+        (["joint_angle_Beam_Arm"] if k else []) + ["joint_rate_Beam_Arm"])
+
+
 def test_beam_carrying_a_spinning_wheel():
     h_w, spin = 0.05, 200.0
     wheel = {"name": "Wheel", "port": "tip", "orientation": Rotation.from_euler("x", 30, degrees=True)

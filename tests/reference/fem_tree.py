@@ -47,7 +47,9 @@ class Part:
     mass, cg, inertia : optional
         A rigid body: mass (kg), centre of mass from P in the part frame (m), inertia at it (kg m^2).
     joint_axis : 3 floats, optional
-        A revolute joint at P about this axis of the part frame (free: no stiffness).
+        A revolute joint at P about this axis of the part frame.
+    joint_stiffness, joint_damping : float
+        A torsion spring k (N m/rad) and a damper c (N m s/rad) across the joint (0: free).
     spin_momentum : float
         Angular momentum h (N m s) of a wheel spinning about the part's z axis.
     """
@@ -60,6 +62,8 @@ class Part:
     cg: Sequence[float] = (0.0, 0.0, 0.0)
     inertia: np.ndarray = None
     joint_axis: Sequence[float] | None = None
+    joint_stiffness: float = 0.0
+    joint_damping: float = 0.0
     spin_momentum: float = 0.0
 
 
@@ -77,6 +81,8 @@ class TreeModel:
     nodes: dict
     #: per beam part: node positions in R_b
     positions: dict
+    #: viscous damping (the joints' dampers), beside the gyroscopic G
+    C: np.ndarray | None = None
 
     @property
     def n_retained(self) -> int:
@@ -84,7 +90,11 @@ class TreeModel:
         return 6 + self.n_joints
 
     def impedance(self, s: complex) -> np.ndarray:
-        return s * s * self.M + s * self.G + self.K
+        return s * s * self.M + s * self._velocity + self.K
+
+    @property
+    def _velocity(self) -> np.ndarray:
+        return self.G if self.C is None else self.G + self.C
 
     def direct_model(self, s: complex, at: Sequence[float] = (0.0, 0.0, 0.0)) -> np.ndarray:
         """M_R(s) over [hub twist at R; joint accelerations]: the condensed FE model / s^2."""
@@ -112,12 +122,12 @@ class TreeModel:
         return np.sqrt(w2[rigid:])
 
     def poles(self) -> np.ndarray:
-        """Eigenvalues of the first-order form of M q'' + G q' + K q = 0 (gyroscopic included)."""
+        """Eigenvalues of the first-order form of M q'' + (G + C) q' + K q = 0 (gyroscopic, dampers)."""
         n = self.M.shape[0]
         a = np.zeros((2 * n, 2 * n))
         a[:n, n:] = np.eye(n)
         a[n:, :n] = -np.linalg.solve(self.M, self.K)
-        a[n:, n:] = -np.linalg.solve(self.M, self.G)
+        a[n:, n:] = -np.linalg.solve(self.M, self._velocity)
         return np.linalg.eigvals(a)
 
 
@@ -137,6 +147,7 @@ def tree_assembly(hub: RigidHub, parts: Sequence[Part]) -> TreeModel:
     m_tot = np.zeros((n, n))
     k_tot = np.zeros((n, n))
     g_tot = np.zeros((n, n))
+    c_tot = np.zeros((n, n))
     hub_map = np.zeros((6, n))
     hub_map[:, :6] = np.eye(6)
     d_hub = _rigid_mass(hub.mass, np.asarray(hub.cg, dtype=float), np.asarray(hub.inertia, dtype=float))
@@ -166,6 +177,8 @@ def tree_assembly(hub: RigidHub, parts: Sequence[Part]) -> TreeModel:
             axis = np.asarray(part.joint_axis, dtype=float)
             t_p = t_p.copy()
             t_p[3:, joint] += rot @ (axis / np.linalg.norm(axis))
+            k_tot[joint, joint] += part.joint_stiffness          # on the joint angle
+            c_tot[joint, joint] += part.joint_damping
             joint += 1
         frames.append((rot, anchor, t_p))
         rot6 = scipy.linalg.block_diag(rot, rot)
@@ -192,7 +205,7 @@ def tree_assembly(hub: RigidHub, parts: Sequence[Part]) -> TreeModel:
                 g6[3:, 3:] = -part.spin_momentum * skew(z)
                 g_tot += t_p.T @ g6 @ t_p
     return TreeModel(0.5 * (m_tot + m_tot.T), 0.5 * (k_tot + k_tot.T), 0.5 * (g_tot - g_tot.T), n_joints,
-                     frames, nodes, positions)
+                     frames, nodes, positions, c_tot)
 
 
 def cantilever_with_tip(beam: Beam, mass: float, cg: Sequence[float], inertia: np.ndarray,

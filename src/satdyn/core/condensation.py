@@ -27,8 +27,11 @@ subtree of i). Walking the tree from the deepest level up:
   its load (Alazard et al., AIAA 2015-1778; Chebbi et al., Multibody System
   Dynamics 41(1), 2017, for chains).
 
-The hub's Z_0, written at the reference point (eq. 2.1), is the direct model
-M(s). This is the block elimination, deepest bodies first, of eq. (3) of
+The hub's Z_0, plus ``(c s + k) / s^2`` on the channel of each joint with a
+spring k or a damper c (in parallel with its actuator, as in
+:mod:`satdyn.core.assembly`: the joint channels are never condensed, so the
+term adds to the result), written at the reference point (eq. 2.1), is the
+direct model M(s). This is the block elimination, deepest bodies first, of eq. (3) of
 :mod:`satdyn.core.ports` (the extended structured model over all the internal
 channels): the same M(s), at a cost linear in the bodies (each step a solve
 of the size of one body's modes) instead of the cube of all the modes. At
@@ -157,7 +160,10 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
                     z += _congruence(_child(tree, pending.pop(c), c, b, joint_of, anchor), _lever(anchor, b, c))
             pending[b] = z
     z = pending.pop(0)
-    if point is not None:
+    if not rigid:   # the joints' springs and dampers, in parallel with their actuators (core/assembly.py)
+        for j, (k, c) in enumerate(zip(top.joint_stiffness, top.joint_damping)):
+            if k or c:
+                z[..., 6 + j, 6 + j] += c * inv_s + k * inv_s2
         lever = skew(np.broadcast_to(np.asarray(point, dtype=float), batch + (3,)) - anchor[..., 0, :])
         z = _congruence(z, lever[..., None, :, :])
     return z[..., 0, :, :] if infinite else z

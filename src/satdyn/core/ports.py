@@ -178,7 +178,8 @@ class PortedModel:
     def n_states(self) -> int:
         top = self.tree.topology
         leaves = top.n_modes - len(self._carrier_modes)
-        return 2 * leaves + 2 * top.n_spinners + 2 * self.n_internal
+        springs = sum(2 if k else 1 for k, c in zip(top.joint_stiffness, top.joint_damping) if k or c)
+        return 2 * leaves + 2 * top.n_spinners + springs + 2 * self.n_internal
 
     @cached_property
     def mass_matrix(self) -> np.ndarray:
@@ -417,7 +418,9 @@ def _extended(tree: FlatTree, internal: Internal) -> Extended:
         omega=np.array(np.broadcast_to(tree.omega, batch + (top.n_modes,))[..., rows]),
         zeta=np.array(np.broadcast_to(tree.zeta, batch + (top.n_modes,))[..., rows]),
         mode_body=np.asarray(top.mode_body)[rows].copy(), gyro_inputs=gyro,
-        gyro_momentum=np.asarray(tree.spinner_momentum).copy())
+        gyro_momentum=np.asarray(tree.spinner_momentum).copy(),
+        joint_stiffness=np.asarray(top.joint_stiffness, dtype=float).copy(),
+        joint_damping=np.asarray(top.joint_damping, dtype=float).copy())
     return Extended(extended, stiffness, damping, jac, port_jac)
 
 
@@ -427,11 +430,6 @@ def ported_model(tree: FlatTree, point=None) -> PortedModel:
     Every array may carry leading batch dimensions. ``point``: the reference point in R_b
     (O when omitted). Cheap: the condensations are done when asked for.
     """
-    top = tree.topology
-    sprung = [path for path, k, c in zip(top.joint_paths, top.joint_stiffness, top.joint_damping) if k or c]
-    if sprung:
-        raise ModelError(f"joint stiffness and damping are not available in a tree whose flexible bodies carry "
-                         f"appendages on ports; got a spring or damper on {', '.join(sprung)}")
     return PortedModel(tree, _internal(tree), np.zeros(tree.batch_shape + (3,))).at(
         np.zeros(3) if point is None else point)
 
