@@ -98,3 +98,34 @@ def test_errors():
         x.evaluate({})
     with pytest.raises(ValueError, match="each block must appear once"):
         Lft(np.zeros((2, 2)), np.zeros((2, 1)), np.zeros((1, 2)), [[0.0]], [("x", 1), ("x", 1)])
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=seeds, dx=deltas, dy=deltas)
+def test_schur_complement_is_the_formula_with_the_blocks_of_the_matrix(seed, dx, dy):
+    rng = np.random.default_rng(seed)
+    x = parameter("x", 2.0, 0.7)
+    y = parameter("y", -1.5, 0.4, pole=0.3)
+    e1, e2, base = rng.normal(size=(5, 5)), rng.normal(size=(5, 5)), rng.normal(size=(5, 5)) + 5 * np.eye(5)
+    f = combination(base, [(x, e1), (y @ x, e2)]).reduced()
+    s = lft.schur_complement(f, 2)
+    assert s.blocks == f.blocks and s.shape == (3, 3)
+    v = f.evaluate({"x": dx, "y": dy})
+    ref = v[:3, :3] - v[:3, 3:] @ np.linalg.solve(v[3:, 3:], v[3:, :3])
+    assert_allclose(s.evaluate({"x": dx, "y": dy}), ref, rtol=1e-9, atol=1e-9)
+
+
+def test_pair_matrix_holds_each_mass_once():
+    """P = m m^T / M - diag(m) of the inertia at G: each mass once, P 1 = 0 (a translation changes nothing)."""
+    from types import SimpleNamespace
+
+    from satdyn.core.lft_assembly import pair_matrix
+
+    masses = [parameter("m0", 10.0, 1.0), constant([[4.0]]), parameter("m2", 3.0, 0.5, pole=0.2)]
+    data = SimpleNamespace(scalar=lambda name, index: masses[index[0]])
+    p = pair_matrix(SimpleNamespace(n_bodies=3), data)
+    assert dict(p.blocks) == {"m0": 1, "m2": 1}
+    for d0, d2 in [(0.3, -0.8), (-1.0, 1.0)]:
+        m = np.array([10.0 + d0, 4.0, (3.0 + 0.5 * d2) / (1 + 0.2 * d2)])
+        assert_allclose(p.evaluate({"m0": d0, "m2": d2}), np.outer(m, m) / m.sum() - np.diag(m), atol=1e-12)
+        assert_allclose(p.evaluate({"m0": d0, "m2": d2}) @ np.ones(3), 0, atol=1e-12)
