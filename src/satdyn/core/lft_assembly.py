@@ -22,7 +22,11 @@ states ``(w eta, d eta / dt)``, so that its frequency appears twice and its
 damping once: the fewest a second-order system allows. Every product still
 adds repetitions (a position appears in the J of every body it moves);
 :meth:`~satdyn.core.lft.Lft.reduced` then removes what the structure makes
-redundant.
+redundant. What it cannot remove depends on the order in which products are
+written (the blocks of an LFT do not commute in the count), so the model at G
+and the inertia at G are written in the orders that give fewer: the positions
+before the mass fractions in ``(*G)`` (:func:`centre_skew`), and the masses
+once, in a Schur complement, in the inertia at G (:func:`pair_matrix`).
 """
 
 from __future__ import annotations
