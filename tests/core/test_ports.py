@@ -457,3 +457,16 @@ def test_point_of_a_rigid_hub_follows_rigid_kinematics(examples):
         assert_allclose(out[n:n + 3], expected, atol=1e-12 * np.abs(expected).max())
         assert_allclose(out[n + 3:n + 6], out[3:6], atol=1e-14)
         assert_allclose(out[-3:], out[3:6] / s**2, atol=1e-12 * np.abs(out[3:6] / s**2).max())
+
+
+def test_rigid_mass_matrix_at_g_is_the_mass_properties(examples):
+    """The condensation with every body rigid, at G, against the mass properties summed by subtrees."""
+    model = satdyn.build_model(examples / "FlexibleMast.yaml")
+    k = model.mass_matrix
+    scale = np.abs(k).max()
+    assert_allclose(k[:3, :3], model.total_mass * np.eye(3), atol=1e-12 * scale)
+    assert_allclose(k[:3, 3:6], 0.0, atol=1e-12 * scale)
+    assert_allclose(k[3:6, 3:6], model.inertia_at_cg, atol=1e-12 * scale)
+    moved = model.at([1.0, -2.0, 0.5]).mass_matrix
+    assert_allclose(moved[:3, 3:6], -model.total_mass * satdyn.kinematics.skew(model.total_cg - [1.0, -2.0, 0.5]),
+                    atol=1e-12 * scale)

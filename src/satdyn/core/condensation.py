@@ -164,6 +164,7 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
         for j, (k, c) in enumerate(zip(top.joint_stiffness, top.joint_damping)):
             if k or c:
                 z[..., 6 + j, 6 + j] += c * inv_s + k * inv_s2
+    if point is not None:
         lever = skew(np.broadcast_to(np.asarray(point, dtype=float), batch + (3,)) - anchor[..., 0, :])
         z = _congruence(z, lever[..., None, :, :])
     return z[..., 0, :, :] if infinite else z
