@@ -8,7 +8,8 @@ Run from the repository root::
 1. Build time of a chain of N flexible links of 5 modes each, each carried at the
    tip port of the previous one (``build_model``: flattening, placement, the extended
    model condensed from the tips at s = inf, at G), and the singular values of the
-   inverse model at 20 frequencies; sizes measured side by side, best of 3.
+   inverse model at 20 frequencies, and the response of the last link's tip port
+   (``point_response``); sizes measured side by side, best of 3.
 2. A 6-link arm whose links are flexible (3 modes, a port at the tip carrying the next
    link through a revolute joint): ``build_batch`` at 10,000 random configurations, then
    the inverse model's singular values at 20 frequencies for every configuration.
@@ -81,16 +82,20 @@ def run(quick: bool, sizes=None, configurations=None) -> dict:
         sc = chain(n)
         t_build, runs, model = best(lambda: satdyn.build_model(sc), 3)
         t_sv, sv_runs, _ = best(lambda: model.singular_values(omega), 3)
+        tip = model.tree.topology.port_paths[-1].split("/", 1)[-1]
+        t_pt, pt_runs, _ = best(lambda: model.point_response(omega, [tip]), 3)
         row = {"links": n, "modes": 5 * n, "build_s": t_build, "build_runs_s": runs, "sigma_s": t_sv,
-               "sigma_runs_s": sv_runs, "internal_channels": model.structure.n_internal}
+               "sigma_runs_s": sv_runs, "tip_response_s": t_pt, "tip_response_runs_s": pt_runs,
+               "internal_channels": model.structure.n_internal}
         results["chain"].append(row)
         print(f"chain of {n:5d} links: build {t_build:8.3f} s (runs {', '.join(f'{r:.3f}' for r in runs)}), "
-              f"sigma at 20 frequencies {t_sv:8.3f} s", flush=True)
+              f"sigma at 20 frequencies {t_sv:8.3f} s, last tip's response {t_pt:8.3f} s", flush=True)
     a, b = results["chain"][0], results["chain"][-1]
     results["chain_ratio"] = b["build_s"] / a["build_s"]
     results["sigma_ratio"] = b["sigma_s"] / a["sigma_s"]
+    results["tip_response_ratio"] = b["tip_response_s"] / a["tip_response_s"]
     print(f"{b['links']} / {a['links']} links: build x{results['chain_ratio']:.1f} (target x12), "
-          f"singular values x{results['sigma_ratio']:.1f}")
+          f"singular values x{results['sigma_ratio']:.1f}, tip response x{results['tip_response_ratio']:.1f}")
 
     if configurations == 0:
         return results

@@ -1,6 +1,6 @@
 """Outputs at points: accelerations of named points, hub attitude and rate.
 
-The inverse model of :mod:`satdyn.core.ports` gives the accelerations of all
+The state-space inverse model of :mod:`satdyn.core.ports` gives the accelerations of all
 the extended channels u_e (hub twist, joints, modal coordinates of the bodies
 with ports); the twist of a point Q of body i is ``J_Q u_e`` with
 
@@ -24,7 +24,8 @@ from typing import Sequence
 import control
 import numpy as np
 
-from .core.ports import extended_inverse_matrices, extended_inverse_response, point_jacobian, ported_model
+from .core.condensation import point_accelerations
+from .core.ports import PortedModel, extended_inverse_matrices, point_jacobian, ported_model
 from .core.tree import identifier
 from .errors import ModelError
 
@@ -46,7 +47,7 @@ class PointOutput:
 
 def _ported(model):
     structure = model.structure
-    if hasattr(structure, "extended"):
+    if isinstance(structure, PortedModel):
         return structure
     cached = getattr(model, "_ported_cache", None)
     if cached is None:
@@ -118,13 +119,18 @@ def _jacobian_rows(model, pm, points) -> np.ndarray:
 
 
 def point_response(model, omega, points: Sequence) -> np.ndarray:
-    """Accelerations of points per unit force at the reference point: (6 x points, n, len(omega))."""
+    """Accelerations of points per unit force at the reference point: (6 x points, n, len(omega)).
+
+    By the condensation from the tips and a walk down the tree
+    (:func:`satdyn.core.condensation.point_accelerations`): linear in the bodies, no
+    extended model formed.
+    """
     pm = _ported(model)
     resolved = resolve_points(model, points)
     s = 1j * np.atleast_1d(np.asarray(omega, dtype=float))
-    ext = extended_inverse_response(pm, s)                    # (F, n_e, n)
-    rows = _jacobian_rows(model, pm, resolved)
-    return np.moveaxis(rows[None] @ ext, 0, -1)
+    rows = point_accelerations(pm.tree, pm.internal, s, pm.point,
+                               [(p.body, p.port, p.coordinates) for p in resolved])   # (F, 6 P, n)
+    return np.moveaxis(rows, -3, -1)
 
 
 def inverse_with_outputs(model, points: Sequence = (), attitude: bool = False) -> control.StateSpace:

@@ -234,6 +234,21 @@ def test_chain_of_links_condensed_from_the_tips_equals_the_fe_model(tip):
         assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
         assert_allclose(inverse_response(model.structure, s)[0], np.linalg.inv(ref),
                         atol=1e-8 * np.abs(np.linalg.inv(ref)).max())
+    # point outputs by the walk down the chain: the FE nodes' response (hub forces at O)
+    at_o = model.at("O")
+    lever = np.array([0.05, -0.02, 0.04])
+    name = "Mass" if tip == "rigid" else "Wheel"
+    from reference.fem import twist_transport
+    for w in (0.37, 3.1, 17.0, 55.0):
+        ports = ["/".join(f"Link{i + 1}" for i in range(last)) + "/tip" for last in (4, n)]
+        got = at_o.point_response([w], ports + [(name, lever)] if tip == "rigid" else ports)[..., 0]
+        rot = fe.frames[n][0]
+        maps = [fe.nodes[3][LINK.n_elements], fe.nodes[n - 1][LINK.n_elements]]
+        if tip == "rigid":
+            maps.append(twist_transport(-rot @ lever) @ fe.nodes[n - 1][LINK.n_elements])
+        for k, node in enumerate(maps):
+            ref = fe.response(1j * w, node)
+            assert_allclose(got[6 * k:6 * k + 6], ref, atol=1e-9 * np.abs(ref).max())
 
 
 def test_point_outputs_equal_the_fe_nodes_response():

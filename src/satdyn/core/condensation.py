@@ -57,7 +57,7 @@ from ..kinematics import skew
 from .assembly import rigid_mass_matrix
 from .tree import FlatTree
 
-__all__ = ["condensed_response"]
+__all__ = ["condensed_response", "point_accelerations"]
 
 
 def _congruence(z: np.ndarray, lever: np.ndarray) -> np.ndarray:
@@ -83,7 +83,8 @@ def _groups(index: np.ndarray, count: int) -> list[np.ndarray]:
     return [order[bounds[i]:bounds[i + 1]] for i in range(count)]
 
 
-def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool = False) -> np.ndarray:
+def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool = False,
+                       record: dict | None = None) -> np.ndarray:
     """M(s) of a tree with ports, condensed from the tips (see the module's docstring).
 
     Parameters
@@ -98,6 +99,9 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
         Reference point in R_b, from O (m); O when omitted.
     rigid : bool
         Every body rigid (the modes frozen): the rigid mass matrix K, real.
+    record : dict, optional
+        Filled, for each body with ports, with ``A_xixi^-1 A_xix`` and its ports' E_k, for
+        :func:`point_accelerations`.
 
     Returns
     -------
@@ -154,7 +158,7 @@ def condensed_response(tree: FlatTree, internal, s=None, point=None, rigid: bool
             kids = [int(c) for c in children_of[b] + 1]
             if carrier and not rigid:
                 z = _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of, ports_of, anchor,
-                                 participation, omega, zeta, inv_s, inv_s2, check=s is None)
+                                 participation, omega, zeta, inv_s, inv_s2, check=s is None, record=record)
             else:
                 for c in kids:
                     z += _congruence(_child(tree, pending.pop(c), c, b, joint_of, anchor), _lever(anchor, b, c))
@@ -185,7 +189,7 @@ def _lever(anchor: np.ndarray, b: int, c: int) -> np.ndarray:
 
 
 def _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of, ports_of, anchor, participation,
-                 omega, zeta, inv_s, inv_s2, check):
+                 omega, zeta, inv_s, inv_s2, check, record=None):
     """Add a carrier's children through its ports and condense its modal and residual coordinates xi."""
     top = tree.topology
     batch, frame = tree.batch_shape, inv_s.shape
@@ -216,13 +220,7 @@ def _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of,
         k = int(attach[c])
         if k < 0:
             continue
-        e = np.zeros(batch + (6, m))
-        rows = rows_of[k]
-        e[..., :, np.searchsorted(modes, top.port_mode[rows])] = np.swapaxes(tree.port_shapes[..., rows, :], -1, -2)
-        if k in res:
-            o, rcols, u, _ = res[k]
-            e[..., :, o:o + len(rcols)] = u
-        e = e[..., None, :, :]
+        e = _port_map(tree, k, modes, res, m, rows_of)[..., None, :, :]
         ze = z1[..., :, :6] @ e                                      # (..., F, n, m)
         ze[..., 3:6, :] += np.swapaxes(lever, -1, -2) @ ze[..., :3, :]
         a_xi += ze
@@ -232,7 +230,23 @@ def _close_ports(tree, internal, b, z, kids, pending, joint_of, attach, rows_of,
         a_ii += np.swapaxes(e, -1, -2) @ z1[..., :6, :6] @ e
     if check:
         _check_pivot(a_ii, internal, b, res, n)
-    return z - a_xi @ np.linalg.solve(a_ii, a_ix)
+    closed = np.linalg.solve(a_ii, a_ix)
+    if record is not None:
+        record[b] = (closed, {int(k): _port_map(tree, int(k), modes, res, m, rows_of)[..., None, :, :]
+                              for k in ports_of[b]})
+    return z - a_xi @ closed
+
+
+def _port_map(tree, k, modes, res, m, rows_of) -> np.ndarray:
+    """E_k (*batch, 6, m): the twist of port k per unit xi of its body (Psi_k; U_k where it has a residual)."""
+    e = np.zeros(tree.batch_shape + (6, m))
+    rows = rows_of[k]
+    e[..., :, np.searchsorted(modes, tree.topology.port_mode[rows])] = np.swapaxes(tree.port_shapes[..., rows, :],
+                                                                                   -1, -2)
+    if k in res:
+        o, rcols, u, _ = res[k]
+        e[..., :, o:o + len(rcols)] = u
+    return e
 
 
 def _check_pivot(a_ii, internal, b, res, n):
@@ -249,3 +263,82 @@ def _check_pivot(a_ii, internal, b, res, n):
             "the residual mass matrix of the extended channels is not positive definite (smallest eigenvalue "
             f"{eig[0]:.3g}, mostly along {where!r}): a port's residual flexibility or a mode carries no mass, "
             "or a degree of freedom has no mass or inertia") from None
+
+
+def point_accelerations(tree: FlatTree, internal, s, point, targets) -> np.ndarray:
+    """Accelerations of points per unit force at ``point``: the condensation, then a walk down the tree.
+
+    With u = M(s)^-1 (the physical accelerations per unit force), each body's anchor moves with
+    ``x_Pc = tau_{Pc Pb} x_Pb + E_k xi_b + a_c theta_dd_c`` and each body with ports with
+    ``xi_b = -A_xixi^-1 A_xix [x_Pb; theta_dd]`` (the back-substitution of the condensation):
+    linear in the bodies, as the condensation.
+
+    Parameters
+    ----------
+    targets : sequence of (body, port, coordinates)
+        A port (its twist, the deformation included), or a point of a body (R_b, from O; its
+        anchor when None) moving with the body's anchor.
+
+    Returns
+    -------
+    ndarray, shape (*batch, F, 6 len(targets), n)
+        Linear then angular acceleration of each target (R_b) per unit force and torque at
+        ``point`` and joint torque.
+    """
+    top = tree.topology
+    batch = tree.batch_shape
+    record: dict = {}
+    z = condensed_response(tree, internal, s, point, record=record)
+    u = np.linalg.inv(z)
+    anchor = np.broadcast_to(tree.anchor, batch + (top.n_bodies, 3))
+    lever = skew(np.broadcast_to(np.asarray(point, dtype=float), batch + (3,)) - anchor[..., 0, :])
+    u_o = u.copy()                                                   # x_O = tau_{O R} x_R
+    u_o[..., :3, :] += lever[..., None, :, :] @ u[..., 3:6, :]
+    joints = u_o[..., 6:, :]
+    joint_of = {int(b): j for j, b in enumerate(top.joint_body)}
+    attach = top.attach_port if top.attach_port is not None else -np.ones(top.n_bodies, dtype=int)
+    wanted = {int(b) for b, _, _ in targets} | set()
+    for b, _, _ in targets:  # the path from each target's body to the hub
+        b = int(b)
+        while b > 0:
+            b = int(top.parent[b])
+            wanted.add(b)
+    twist = {0: u_o[..., :6, :]}
+    xi: dict = {}
+
+    def modal(b):
+        if b not in xi:
+            xi[b] = -record[b][0] @ np.concatenate([twist[b], joints], axis=-2)
+        return xi[b]
+
+    for level in top.levels[1:]:
+        for c in (int(x) for x in level):
+            if c not in wanted:
+                continue
+            b = int(top.parent[c])
+            x = _moved(twist[b], anchor[..., b, :], anchor[..., c, :])
+            if attach[c] >= 0:
+                x = x + record[b][1][int(attach[c])] @ modal(b)
+            if c in joint_of:
+                j = joint_of[c]
+                axis = np.broadcast_to(tree.joint_axis[..., j, :], batch + (3,))
+                x[..., 3:6, :] += axis[..., None, :, None] * joints[..., None, j, :]
+            twist[c] = x
+    rows = []
+    for b, port, coordinates in targets:
+        b = int(b)
+        if port is not None:
+            where = np.broadcast_to(tree.port_point[..., port, :], batch + (3,))
+            rows.append(_moved(twist[b], anchor[..., b, :], where) + record[b][1][int(port)] @ modal(b))
+        elif coordinates is None:
+            rows.append(twist[b])
+        else:
+            rows.append(_moved(twist[b], anchor[..., b, :], np.broadcast_to(coordinates, batch + (3,))))
+    return np.concatenate(rows, axis=-2) if rows else np.zeros(u.shape[:-2] + (0, u.shape[-1]), dtype=u.dtype)
+
+
+def _moved(x: np.ndarray, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
+    """tau_{to frm} x: the twist at ``to`` of a rigid motion given at ``frm`` (..., F, 6, k)."""
+    out = x.copy()
+    out[..., :3, :] += skew(frm - to)[..., None, :, :] @ x[..., 3:6, :]
+    return out
