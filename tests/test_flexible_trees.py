@@ -76,3 +76,8 @@ def test_sdt_main_is_unchanged_without_ports(examples):
 
     out = main(examples / "Spacecraft2.m")
     assert out.liste_IOs[-1] == "Joint: Solar Array/Platform"
+
+
+def test_notebook_summary_of_a_tree_with_ports(examples):
+    html = satdyn.build_model(examples / "FlexibleMast.yaml")._repr_html_()
+    assert "<b>Model" in html and "Joint" not in html

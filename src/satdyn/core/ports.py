@@ -175,11 +175,19 @@ class PortedModel:
         return np.concatenate([np.zeros(0, dtype=int)] + [m for m, _ in self.internal.mode_columns.values()])
 
     @property
+    def spring_states(self) -> list[tuple[int, str]]:
+        """(joint, "angle" or "rate") of each state of the joint springs and dampers (as StructuredModel's)."""
+        top = self.tree.topology
+        out = []
+        for j, (k, c) in enumerate(zip(top.joint_stiffness, top.joint_damping)):
+            out += [(j, "angle"), (j, "rate")] if k else [(j, "rate")] if c else []
+        return out
+
+    @property
     def n_states(self) -> int:
         top = self.tree.topology
         leaves = top.n_modes - len(self._carrier_modes)
-        springs = sum(2 if k else 1 for k, c in zip(top.joint_stiffness, top.joint_damping) if k or c)
-        return 2 * leaves + 2 * top.n_spinners + springs + 2 * self.n_internal
+        return 2 * leaves + 2 * top.n_spinners + len(self.spring_states) + 2 * self.n_internal
 
     @cached_property
     def mass_matrix(self) -> np.ndarray:
