@@ -42,10 +42,11 @@ is: each is checked, and the first that is not is reported with its body.
 A_xix is formed from Z_c itself, not as the transpose of A_xxi: Z_i(s) is
 not symmetric when the subtree holds spinning tops (G/s is skew), and even
 without them its rounding errors are not, and a chain amplifies a mismatch
-between the two blocks (on a chain of 12 links of
-``benchmarks/flexible_trees.py``, taking the transpose lost 8 digits at
-10 rad/s; formed as here the result agrees with the dense condensation of
-eq. (3) to 3e-12 on 12 links and 2e-10 on 40).
+between the two blocks (on chains of ``benchmarks/flexible_trees.py``,
+taking the transpose left errors of 1e-7 to 4e-6 of the largest entry
+between 10 and 100 rad/s on 12 links, and of order 1 on 20; formed as here
+the result agrees with the dense condensation of eq. (3) to 3e-12 on 12
+links and 2e-10 on 40).
 """
 
 from __future__ import annotations
