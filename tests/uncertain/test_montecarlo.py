@@ -127,6 +127,58 @@ def test_peak_gain_and_envelope_equal_the_dense_models(umodel, serial):
     assert (serial.sv_min <= serial.nominal_sv).all() and (serial.nominal_sv <= serial.sv_max).all()
 
 
+@pytest.fixture(scope="module")
+def refined(umodel):
+    return monte_carlo(umodel, 500, seed=7, chunk_size=250, omega=OMEGA, peak="refined")
+
+
+@pytest.mark.parametrize("model", ["inverse", "direct"])
+def test_the_refined_peak_is_the_top_of_a_dense_scan(umodel, model):
+    # independent of the search: the SVD of the dense model's response at every point of a
+    # fine grid around the largest gains (python-control's frequency response)
+    import control
+
+    grid = monte_carlo(umodel, 60, seed=3, omega=OMEGA, model=model)
+    fine = monte_carlo(umodel, 60, seed=3, omega=OMEGA, model=model, peak="refined")
+    assert_array_equal(fine.sv_max, grid.sv_max)  # the envelope is the grid's, exactly
+    assert_array_equal(fine.sv_mean, grid.sv_mean)
+    assert (fine.peak_gain >= grid.peak_gain).all()
+    assert ((fine.peak_frequency >= OMEGA[0]) & (fine.peak_frequency <= OMEGA[-1])).all()
+    for i in (0, 17, 41):
+        m = umodel.model_at(fine.values[i])
+        sys_ = m.inverse_model() if model == "inverse" else m.direct_model()
+        dense = np.geomspace(OMEGA[0], OMEGA[-1], 4000)
+        dense = np.sort(np.concatenate([dense, fine.peak_frequency[i] * (1 + np.linspace(-2e-3, 2e-3, 401))]))
+        response = np.asarray(control.frequency_response(sys_, dense).complex)
+        sv = np.linalg.svd(np.moveaxis(response, -1, 0), compute_uv=False)[:, 0]
+        # the value at the frequency found, and at least the top of the fine scan
+        at = np.linalg.svd(np.asarray(control.frequency_response(sys_, [fine.peak_frequency[i]]).complex)[..., 0],
+                           compute_uv=False)[0]
+        assert fine.peak_gain[i] == pytest.approx(at, rel=1e-9)
+        assert fine.peak_gain[i] >= sv.max() * (1 - 1e-6)
+
+
+def test_the_refined_peak_does_not_depend_on_the_grid(umodel, refined, serial):
+    # the grid's peak misses the tops of resonances between its points; refined, a coarse grid
+    # (the envelope's) gives the peak of a fine one
+    assert (refined.peak_gain >= serial.peak_gain[:500]).all()
+    assert refined.peak_gain.min() > 1.5 * serial.peak_gain[:500].min()  # the grid missed whole resonances
+    ends = monte_carlo(umodel, 500, seed=7, chunk_size=250, omega=OMEGA[[0, -1]], peak="refined")
+    assert_allclose(ends.peak_gain, refined.peak_gain, rtol=1e-6)
+    assert refined.peak == "refined" and serial.peak == "grid"
+    assert "refined at the resonances" in "\n".join(refined.summary())
+
+
+def test_a_refined_run_resumes_and_saves(umodel, refined, tmp_path):
+    first = monte_carlo(umodel, 250, seed=7, chunk_size=250, omega=OMEGA, peak="refined")
+    assert_same_samples(monte_carlo(umodel, 500, resume=first), refined)
+    with pytest.raises(ModelError, match=r"differs in peak 'refined' \(now 'grid'\)"):
+        monte_carlo(umodel, 500, resume=first, peak="grid")
+    assert_same_samples(MonteCarloResult.load(refined.save(tmp_path / "r.npz")), refined)
+    with pytest.raises(ValueError, match="peak must be 'grid' or 'refined'; got 'top'"):
+        monte_carlo(umodel, 10, peak="top")
+
+
 def test_default_grid_and_nominal_values(umodel):
     result = monte_carlo(umodel, 5)
     assert_array_equal(result.omega, umodel.nominal.default_omega(200))

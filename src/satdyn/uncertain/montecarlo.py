@@ -37,6 +37,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..core.frequency import refined_peak
 from ..errors import DescriptionError, ModelError, RunInterrupted
 from ..threads import ENVIRONMENT_VARIABLE, blas_kernel, blas_threads
 from .analysis import oscillatory_modes
@@ -95,7 +96,7 @@ def worker_blas_threads(workers: int, cpus: int, setting: int | None) -> int:
 
 @blas_kernel
 def _run_chunk(chunk: _Chunk, umodel: UncertainModel, omega: np.ndarray, model: str, n_modes: int,
-               block: int, on_block=None) -> dict:
+               block: int, on_block=None, peak: str = "grid") -> dict:
     """Every per-sample number and the partial reductions of one chunk (runs on a worker).
 
     ``on_block(samples)`` is called after each block (in this process: the progress bar).
@@ -120,12 +121,17 @@ def _run_chunk(chunk: _Chunk, umodel: UncertainModel, omega: np.ndarray, model: 
         np.maximum(sv_max, sv.max(axis=0), out=sv_max)
         sv_sum += sv.sum(axis=0)
         top = sv[:, 0, :]
-        peak = np.argmax(top, axis=-1)
-        out["peak_gain"][start:stop] = np.take_along_axis(top, peak[:, None], axis=-1)[:, 0]
-        out["peak_frequency"][start:stop] = omega[peak]
+        at = np.argmax(top, axis=-1)
+        out["peak_gain"][start:stop] = np.take_along_axis(top, at[:, None], axis=-1)[:, 0]
+        out["peak_frequency"][start:stop] = omega[at]
         out["total_mass"][start:stop] = batch.total_mass
         out["total_cg"][start:stop] = batch.total_cg
-        f, z, count = oscillatory_modes(batch.poles(model), n_modes)
+        poles = batch.poles(model)
+        if peak == "refined":
+            out["peak_gain"][start:stop], out["peak_frequency"][start:stop] = refined_peak(
+                batch.structure, model, poles, float(omega.min()), float(omega.max()),
+                out["peak_gain"][start:stop], out["peak_frequency"][start:stop])
+        f, z, count = oscillatory_modes(poles, n_modes)
         out["mode_frequency"][start:stop] = f
         out["mode_damping"][start:stop] = z
         out["mode_count"][start:stop] = count
@@ -275,7 +281,7 @@ class _Combiner:
 def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_size: int | None = None,
                 omega=None, model: str | None = None, scheduler="serial", workers: int | None = None,
                 progress: bool = False, max_samples: int = MAX_SAMPLES, oversubscribe: bool = False,
-                resume: MonteCarloResult | None = None) -> MonteCarloResult:
+                resume: MonteCarloResult | None = None, peak: str | None = None) -> MonteCarloResult:
     """Sample the uncertain parameters and compute the model at each sample.
 
     Samples are uniform in the box of the parameters' ranges. For each, the
@@ -329,9 +335,20 @@ def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_
         :data:`MAX_WORKERS`).
     resume : MonteCarloResult, optional
         A previous run of the same model (same parameters, seed, chunk size,
-        model and grid), interrupted or shorter: its complete chunks are kept and
+        model, grid and peak), interrupted or shorter: its complete chunks are kept and
         only the others computed. The result is the one a single run of ``n``
         samples gives, bit for bit (elapsed times aside).
+    peak : {"grid", "refined"}
+        How each sample's peak gain is found. ``"grid"`` (default): the largest
+        singular value on ``omega``, which misses the top of a lightly damped
+        resonance between grid points. ``"refined"``: also searched at the
+        sample's resonances (the poles of ``model`` between ``omega.min()`` and
+        ``omega.max()``) by successive parabolic interpolation, and the value at
+        the frequency found computed by the SVD
+        (:func:`satdyn.core.frequency.refined_peak`); the grid's peak where it is
+        higher, so never below ``"grid"``'s. The peak then no longer depends on
+        the grid's density: give a coarse ``omega`` (the envelope's grid) for
+        throughput. The envelope is the same with either.
 
     Returns
     -------
@@ -371,6 +388,10 @@ def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_
         chunk_size = resume.chunk_size if chunk_size is None else chunk_size
         model = resume.model if model is None else model
         omega = resume.omega if omega is None else omega
+        peak = resume.peak if peak is None else peak
+    peak = "grid" if peak is None else peak
+    if peak not in ("grid", "refined"):
+        raise ValueError(f"peak must be 'grid' or 'refined'; got {peak!r}")
     if n is None:
         raise ValueError("n, the number of samples, is required (without resume)")
     seed = 0 if seed is None else seed
@@ -399,7 +420,7 @@ def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_
         raise ValueError(f"omega must be a 1-D array of frequencies >= 0 (rad/s); got shape {omega.shape}")
     plan = chunk_plan(n, chunk_size, int(seed))
     reused = 0 if resume is None else _chunks_to_reuse(resume, umodel, n, int(seed), chunk_size, model, omega,
-                                                       plan)
+                                                       plan, peak)
     # the workers get a fresh model (the description, no cached nominal model)
     payload = UncertainModel(umodel.spacecraft, umodel.at)
     nominal_values = np.array([p.nominal for p in umodel.parameters])
@@ -427,17 +448,20 @@ def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_
             sv_mean=c.sv_sum / samples, nominal_sv=nominal_batch.singular_values(omega, model)[0],
             nominal_total_mass=float(nominal_batch.total_mass[0]), nominal_total_cg=nominal_batch.total_cg[0],
             nominal_mode_frequency=nominal_f[0, :n_modes], nominal_mode_damping=nominal_z[0, :n_modes],
-            n_requested=n, full_sv_min=full[0].copy(), full_sv_max=full[1].copy(), full_sv_sum=full[2].copy())
+            n_requested=n, full_sv_min=full[0].copy(), full_sv_max=full[1].copy(), full_sv_sum=full[2].copy(),
+            peak=peak)
 
     try:
         with _Progress(n, progress, done=combiner.samples_done) as bar:
             if serial:
                 for chunk in todo:
-                    combiner.add(_run_chunk(chunk, payload, omega, model, n_modes, block, on_block=bar.update))
+                    combiner.add(_run_chunk(chunk, payload, omega, model, n_modes, block, on_block=bar.update,
+                                            peak=peak))
                 elapsed = time.perf_counter() - start
             else:
                 where, startup, elapsed = _distributed(scheduler, workers, payload, todo, combiner, bar,
-                                                       omega=omega, model=model, n_modes=n_modes, block=block)
+                                                       omega=omega, model=model, n_modes=n_modes, block=block,
+                                                       peak=peak)
     except KeyboardInterrupt:
         done = combiner.samples_done
         raise RunInterrupted(
@@ -446,10 +470,11 @@ def monte_carlo(umodel, n: int | None = None, *, seed: int | None = None, chunk_
     return result(n, elapsed)
 
 
-def _chunks_to_reuse(previous: MonteCarloResult, umodel, n, seed, chunk_size, model, omega, plan) -> int:
+def _chunks_to_reuse(previous: MonteCarloResult, umodel, n, seed, chunk_size, model, omega, plan,
+                     peak="grid") -> int:
     """How many complete chunks of ``previous`` the run ``(n, seed, chunk_size, model, omega)`` can keep."""
     same = {"seed": (previous.seed, seed), "chunk size": (previous.chunk_size, chunk_size),
-            "model": (previous.model, model), "parameters": (tuple(previous.parameter_names), tuple(umodel.names)),
+            "model": (previous.model, model), "peak": (previous.peak, peak), "parameters": (tuple(previous.parameter_names), tuple(umodel.names)),
             "channels": (tuple(previous.channels), tuple(umodel.channels))}
     differ = [f"{what} {old!r} (now {new!r})" for what, (old, new) in same.items() if old != new]
     bounds = np.array([[p.nominal, p.low, p.high] for p in umodel.parameters])

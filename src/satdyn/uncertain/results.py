@@ -59,11 +59,11 @@ class MonteCarloResult:
     total_cg : ndarray, shape (n, 3)
         Centre of mass G (m, hub frame, from O).
     peak_gain : ndarray, shape (n,)
-        The largest singular value over the grid ``omega`` (a lightly damped
-        peak between two grid points is underestimated: refine the grid to
-        resolve it).
+        The largest singular value over the grid ``omega`` (``peak="grid"``: a
+        lightly damped peak between two grid points is underestimated), or also
+        searched at the sample's resonances in the grid's range (``peak="refined"``).
     peak_frequency : ndarray, shape (n,)
-        The grid frequency of ``peak_gain`` (rad/s).
+        The frequency of ``peak_gain`` (rad/s).
     mode_frequency, mode_damping : ndarray, shape (n, n_modes)
         Natural frequency (rad/s) and damping ratio of the oscillatory modes
         (flexible and gyroscopic) of ``model``, sorted by frequency.
@@ -87,6 +87,8 @@ class MonteCarloResult:
         complete chunks (all of them when ``n`` is a multiple of ``chunk_size``):
         what a resumed run starts from, so that its result is the one a single
         run of the same samples gives, bit for bit. None in files of older versions.
+    peak : str
+        How the peak gain was found: ``"grid"`` or ``"refined"`` (see :func:`monte_carlo`).
     """
 
     name: str
@@ -123,11 +125,12 @@ class MonteCarloResult:
     full_sv_min: np.ndarray | None = None
     full_sv_max: np.ndarray | None = None
     full_sv_sum: np.ndarray | None = None
+    peak: str = "grid"
 
-    _TEXT = ("name", "model", "scheduler")
+    _TEXT = ("name", "model", "scheduler", "peak")
     _LABELS = ("parameter_names", "channels")
     _INTS = ("seed", "n", "chunk_size", "n_requested")
-    _OPTIONAL = ("n_requested", "full_sv_min", "full_sv_max", "full_sv_sum")
+    _OPTIONAL = ("n_requested", "full_sv_min", "full_sv_max", "full_sv_sum", "peak")
 
     def __post_init__(self):
         if not self.n_requested:
@@ -219,7 +222,8 @@ class MonteCarloResult:
                        f"({self.nominal_total_cg[k]:.6g})")
         out += [f"  peak singular value   {_range(self.peak_gain)} ({nominal_peak:.6g})",
                 f"    at                  {_range(self.peak_frequency)} rad/s ({at:.6g}), on a grid of "
-                f"{len(self.omega)} frequencies from {self.omega.min():.3g} to {self.omega.max():.3g} rad/s"]
+                f"{len(self.omega)} frequencies from {self.omega.min():.3g} to {self.omega.max():.3g} rad/s"
+                + (", refined at the resonances" if self.peak == "refined" else "")]
         out.append("")
         if not self.n_modes:
             out.append(f"The {self.model} model has no oscillatory modes.")
