@@ -7,6 +7,7 @@ Run from the repository root, after ``pip install ".[test]"``::
     python benchmarks/montecarlo.py --quick     # n = 2e4 (a few minutes)
     python benchmarks/montecarlo.py -n 5000     # any n
     python benchmarks/montecarlo.py --breakdown # the cost per sample of each step only
+    python benchmarks/montecarlo.py --options 2000  # peak="refined" and coarser grids beside the default
     python benchmarks/montecarlo.py --workers 4 -o mc.json
 
 The model is Spacecraft1u (the guide's section 3.9: Spacecraft1 with nine
@@ -101,6 +102,31 @@ def breakdown(umodel, samples: int) -> dict:
             "max_relative_difference_to_svd": difference}
 
 
+def options(umodel, n: int, repeat: int = 3) -> list[dict]:
+    """Serial samples/s of the peak and grid options side by side (best of ``repeat``), same samples.
+
+    The default (200 frequencies, the grid's peak), the same grid with the peak refined at the
+    resonances, and the refined peak with the envelope on 20 and on 2 frequencies (the range).
+    """
+    full = umodel.nominal.default_omega(200)
+    cases = [("200 frequencies, grid peak", full, "grid"), ("200 frequencies, refined peak", full, "refined"),
+             ("20 frequencies, refined peak", np.geomspace(full[0], full[-1], 20), "refined"),
+             ("2 frequencies (the range), refined peak", full[[0, -1]], "refined")]
+    times = {label: [] for label, _, _ in cases}
+    results = {}
+    for _ in range(repeat):  # alternated, so that the load falls on every case alike
+        for label, omega, peak in cases:
+            t = time.perf_counter()
+            results[label] = monte_carlo(umodel, n, seed=1, omega=omega, peak=peak)
+            times[label].append(time.perf_counter() - t)
+    base = results[cases[0][0]]
+    return [{"case": label, "n": n, "best_s": min(times[label]), "worst_s": max(times[label]),
+             "samples_per_s": n / min(times[label]),
+             "peak_over_grid_min": float((results[label].peak_gain / base.peak_gain).min()),
+             "peak_over_grid_max": float((results[label].peak_gain / base.peak_gain).max())}
+            for label, _, _ in cases]
+
+
 def run(umodel, n: int, workers: int, chunk_size: int) -> dict:
     """n samples serially, then on a local cluster of ``workers`` processes; the same arrays from both."""
     t = time.perf_counter()
@@ -138,6 +164,8 @@ def main(argv=None) -> int:
     size.add_argument("--breakdown", action="store_true",
                       help="only the cost per sample of each step, and of the SVD beside it (seconds)")
     size.add_argument("-n", type=int, default=None, help="this number of samples only")
+    size.add_argument("--options", type=int, default=None, metavar="N",
+                      help="only the peak and grid options side by side, N samples each (serial)")
     parser.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (default 2)")
     parser.add_argument("--chunk-size", type=int, default=DEFAULT_CHUNK_SIZE)
     parser.add_argument("-o", "--output", default=str(ROOT / "benchmarks" / "montecarlo.json"))
@@ -150,6 +178,18 @@ def main(argv=None) -> int:
                "block_samples": block, "block_elements": BLOCK_ELEMENTS,
                "breakdown": breakdown(umodel, block), "runs": []}
     load_start = os.getloadavg()[0]
+    if args.options:
+        rows = options(umodel, args.options)
+        load = [load_start, os.getloadavg()[0]]
+        Path(args.output).write_text(json.dumps({"machine": machine(), "options": rows, "load_average": load},
+                                                indent=1, default=float) + "\n")
+        print(f"Monte Carlo options on {source}, {args.options:,} samples each, serial, best of 3 "
+              f"(load average {load[0]:.1f} -> {load[1]:.1f}):")
+        for r in rows:
+            print(f"   {r['case']:<42} {r['best_s']:>7.2f} s (worst {r['worst_s']:.2f})  "
+                  f"{r['samples_per_s']:>7,.0f} samples/s  peak / grid peak {r['peak_over_grid_min']:.6g}"
+                  f"..{r['peak_over_grid_max']:.6g}")
+        return 0
     sizes = [] if args.breakdown else [args.n] if args.n else [20_000] if args.quick else \
         [100_000, 1_000_000] if args.large else [100_000]
     for n in sizes:
