@@ -29,6 +29,11 @@ def case(name: str):
     """The shipped uncertain examples: Spacecraft1u, FOUR_CMGs with its spin rates or gimbal angles."""
     if name == "Spacecraft1u":
         return uncertain_model(satdyn.EXAMPLES / "Spacecraft1u.yaml")
+    if name == "Spacecraft2 tilt":         # an angle, and a centre of mass in the turned frame below it
+        sc = satdyn.load(satdyn.EXAMPLES / "Spacecraft2.yaml")
+        u = {"appendages[0].joint.angle": UncertainReal(name="tilt", nominal=10.0, range=[-10, 40]),
+             "appendages[0].body.cg[1]": UncertainReal(name="cy", nominal=sc.appendages[0].body.cg[1], plusminus=0.1)}
+        return uncertain_model(sc.model_copy(update={"uncertain": u}))
     sc = satdyn.load(satdyn.EXAMPLES / "FOUR_CMGs.yaml")
     if name == "FOUR_CMGs spin rates":     # as in docs/robust-workflow.md
         u = {f"appendages[{k}].body.appendages[0].body.spin_rate":
@@ -44,9 +49,10 @@ GAPS = {("Spacecraft1u", "MB_m"): (9, 7), ("Spacecraft1u", "SA1_m"): (9, 7), ("S
 #: the same for the inertia at G: each mass 3 against 2
 INERTIA_GAPS = {("Spacecraft1u", m): (3, 2) for m in ("MB_m", "SA1_m", "SA2_m")}
 
-CASES = [(c, p) for c in ("Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles")
+CASES = [(c, p) for c in ("Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles", "Spacecraft2 tilt")
          for p in {"Spacecraft1u": ["MB_m", "SA1_Px", "SA1_Py", "SA1_m", "SA1_CGx", "SA2_Py", "SA2_Pz", "SA2_m",
                                     "SA2_CGy"],
+                   "Spacecraft2 tilt": ["tilt", "cy"],
                    "FOUR_CMGs spin rates": ["spin1", "spin2", "spin3", "spin4"],
                    "FOUR_CMGs gimbal angles": ["gimbal1", "gimbal2", "gimbal3", "gimbal4"]}[c]]
 
@@ -102,7 +108,7 @@ def _worst_error(um, normalised: np.ndarray) -> float:
     return worst
 
 
-@pytest.mark.parametrize("example", ["Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles"])
+@pytest.mark.parametrize("example", ["Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles", "Spacecraft2 tilt"])
 def test_the_smaller_lfts_are_exact_at_the_corners(example):
     um = case(example)
     corners = np.array(np.meshgrid(*[[-1.0, 1.0]] * len(um.names))).reshape(len(um.names), -1).T
@@ -112,7 +118,7 @@ def test_the_smaller_lfts_are_exact_at_the_corners(example):
 
 
 @settings(max_examples=6, deadline=None)
-@given(example=st.sampled_from(["Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles"]),
+@given(example=st.sampled_from(["Spacecraft1u", "FOUR_CMGs spin rates", "FOUR_CMGs gimbal angles", "Spacecraft2 tilt"]),
        seed=st.integers(0, 2**31))
 def test_the_smaller_lfts_are_exact_anywhere_in_the_box(example, seed):
     um = case(example)

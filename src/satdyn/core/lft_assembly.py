@@ -139,6 +139,29 @@ class _Placed:
                 self.anchor[b] = (self.anchor[p] + self.rotation[p] @ data.array("anchor", (b,), (3, 1))).reduced()
         self.joint_axis = [(self.rotation[b] @ local.joint_axis[b].reshape(3, 1)).reduced()
                            for b in topology.joint_body]
+        self._topology, self._data = topology, data
+        self._cg_skews: list[Lft] | None = None
+
+    def cg_skews(self) -> list[Lft]:
+        """``(*q_b)`` of every body's centre of mass q_b in R_b, each vector's skew taken in its own frame.
+
+        ``(*(R v)) = R (*v) R^T``: a position or centre of mass given in a turned
+        frame then stands between the rotation and its transpose, as it does in
+        the body's own terms ``J_b^T M_b J_b`` (written from ``(*(R v))``, it
+        would follow the rotation there, and an uncertain angle and a centre of
+        mass below it would each be doubled).
+        """
+        if self._cg_skews is None:
+            topology, data = self._topology, self._data
+            anchor = [constant(np.zeros((3, 3)))] * topology.n_bodies
+            for level in topology.levels[1:]:
+                for b in level:
+                    p = topology.parent[b]
+                    r = self.rotation[p]
+                    anchor[b] = (anchor[p] + r @ skew(data.array("anchor", (b,), (3, 1))) @ r.T).reduced()
+            self._cg_skews = [(anchor[b] + self.rotation[b] @ skew(data.array("cg", (b,), (3, 1)))
+                               @ self.rotation[b].T).reduced() for b in range(topology.n_bodies)]
+        return self._cg_skews
 
 
 def lft_tree(topology: Topology, data: SymbolicData) -> _Placed:
@@ -181,19 +204,17 @@ def mass_properties_lft(topology: Topology, data: SymbolicData, placed: _Placed 
     mass = constant([[0.0]])
     first = constant(np.zeros((3, 1)))
     rotated = constant(np.zeros((3, 3)))
-    cgs = []
     for b in range(n):
         m = data.scalar("mass", (b,))
         r = placed.rotation[b]
-        c = (placed.anchor[b] + r @ data.array("cg", (b,), (3, 1))).reduced()
-        cgs.append(c)
+        c = placed.anchor[b] + r @ data.array("cg", (b,), (3, 1))
         mass = mass + m
         first = first + c @ m
         rotated = rotated + r @ data.array("inertia", (b,), (3, 3)) @ r.T
     mass, first, rotated = mass.reduced(), first.reduced(), rotated.reduced()
     cg = (first @ mass.inv()).reduced()
     perm = (np.arange(3)[:, None] + 3 * np.arange(n)[None, :]).ravel()   # rows (c, i) -> (i, c)
-    q = vstack([skew(c) for c in cgs])[perm, :].reduced()
+    q = vstack(placed.cg_skews())[perm, :].reduced()
     inertia_g = (rotated - q.T @ pair_matrix(topology, data).kron_identity(3) @ q).reduced()
     return mass, cg, inertia_g
 
@@ -238,7 +259,7 @@ def _body_model(topology: Topology, data: SymbolicData, b: int) -> Lft:
 
 
 def centre_of_mass_weights(topology: Topology, data: SymbolicData, placed: _Placed) -> tuple[Lft, list[Lft]]:
-    """The mass fractions ``mu_c = m_c / M`` (n x 1) and every body's centre of mass q_c (3x1) in R_b.
+    """The mass fractions ``mu_c = m_c / M`` (n x 1) and every body's ``(*q_c)`` (3x3, q_c its centre of mass).
 
     ``G = sum_c mu_c q_c``: the centre of mass as a combination of positions
     whose weights depend on the masses alone.
@@ -246,12 +267,10 @@ def centre_of_mass_weights(topology: Topology, data: SymbolicData, placed: _Plac
     masses = vstack([data.scalar("mass", (b,)) for b in range(topology.n_bodies)])
     total = constant(np.ones((1, topology.n_bodies))) @ masses
     fractions = (masses @ total.reduced().inv()).reduced()
-    cgs = [(placed.anchor[b] + placed.rotation[b] @ data.array("cg", (b,), (3, 1))).reduced()
-           for b in range(topology.n_bodies)]
-    return fractions, cgs
+    return fractions, placed.cg_skews()
 
 
-def centre_skew(fractions: Lft, cgs: list[Lft]) -> Lft:
+def centre_skew(fractions: Lft, cg_skews: list[Lft]) -> Lft:
     """``(*G)`` as ``sum_c mu_c (*q_c)``: the positions enter before the mass fractions.
 
     ``G = u / M`` and ``sum_c mu_c q_c`` are the same function, but not the
@@ -264,8 +283,8 @@ def centre_skew(fractions: Lft, cgs: list[Lft]) -> Lft:
     repetitions instead of 4 in Spacecraft1u). Here a position acts first, on
     the inputs, and the masses after it.
     """
-    n = len(cgs)
-    stack = vstack([skew(q) for q in cgs])                        # rows (c, i)
+    n = len(cg_skews)
+    stack = vstack(cg_skews)                                        # rows (c, i)
     perm = (np.arange(3)[:, None] + 3 * np.arange(n)[None, :]).ravel()   # rows (i, c)
     return (fractions.T.kron_identity(3) @ stack[perm, :]).reduced()
 
