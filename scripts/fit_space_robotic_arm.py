@@ -265,7 +265,12 @@ def _replace_line(text: str, start: str, new: str) -> str:
     hits = [i for i, line in enumerate(lines) if line.lstrip().startswith(start)]
     if len(hits) != 1:
         raise SystemExit(f"expected one line starting with {start!r}; found {len(hits)}")
-    indent = lines[hits[0]][: len(lines[hits[0]]) - len(lines[hits[0]].lstrip())]
+    old = lines[hits[0]]
+    indent = old[: len(old) - len(old.lstrip())]
+    mark = "%" if old.lstrip().startswith(("MB.", "SA{")) else "#"
+    comment = old.find(mark, len(indent))
+    if comment >= 0 and mark not in new:        # keep the line's comment, at its column
+        new = (indent + new).ljust(comment - 1)[len(indent):] + " " + old[comment:]
     lines[hits[0]] = indent + new
     return "\n".join(lines) + "\n"
 

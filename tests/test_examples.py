@@ -95,6 +95,12 @@ def test_spacecraft5_wheels_need_a_single_pair_of_integrators(examples):
     assert direct.nstates == 12 + 2   # G/s realised with rank(G) integrators (SDT's realisation has 6)
     minimal = model.direct_model(minimal=True)
     assert minimal.nstates == 10 + 2  # one flexible mode and two pairs of integrators removed
+    # the modes at 0 are the gyroscopic integrators; minreal's states carry python-control's default
+    # names, which cannot tell them from a rigid-body mode: "integrator"
+    from satdyn.analysis import modes_table
+
+    assert [k for k in modes_table(minimal).kinds if k] == ["gyroscopic"] * 2
+    assert [k for k in modes_table(minreal(direct)).kinds if k] == ["integrator"] * 2
     slow = frequencies(model.inverse_model(minimal=True))[0]
     assert 0.05 < slow < 0.15  # "around 0.1 rad/s" in the guide
     assert_allclose(np.linalg.eigvals(model.inverse_model(minimal=True).A).real.max(), 0, atol=1e-6)

@@ -143,6 +143,8 @@ def modes_table(sys_or_a) -> ModesTable:
     if a.size == 0:
         return ModesTable([])
     names = list(getattr(sys_or_a, "state_labels", []) or [])
+    if all(n == f"x[{k}]" for k, n in enumerate(names)):
+        names = []      # python-control's default labels (a reduced model's): nothing tells a mode at 0 apart
     eig, vec = np.linalg.eig(a)
     from scipy.linalg import matrix_balance
 
