@@ -13,7 +13,7 @@ Two loops:
   uncertain by +-10 % and the guide's two-loop controller (the first loop of
   docs/robust-workflow.md). ``robstab`` runs on the closed loop, ``wcgain``
   on the attitude loop's output sensitivity;
-* Spacecraft1u's attitude loop (9 parameters, 37 repetitions; the second
+* Spacecraft1u's attitude loop (9 parameters, 33 repetitions; the second
   loop of docs/robust-workflow.md): the hub's rotations, double integrators
   and a PD with roll-off on each axis. ``robstab`` only (``wcgain`` does not
   handle this structure yet).

@@ -1,4 +1,4 @@
-"""robstab on Spacecraft1u's attitude loop (9 parameters, 37 repetitions; a slow check: about a minute).
+"""robstab on Spacecraft1u's attitude loop (9 parameters, 33 repetitions; a slow check: about a minute).
 
 The loop of docs/robust-workflow.md: the uncertain inverse model's rotations, double
 integrators and a PD with roll-off on each axis, tuned on the nominal inertia. The

@@ -1,10 +1,10 @@
 """Robust stability margin of real parameters on structures too large for the semidefinite programs.
 
 The LFTs of spacecraft loops repeat each parameter several times:
-Spacecraft1u's attitude loop has 9 parameters and 37 repetitions. There one
-AB13MD call takes 17 s and one step of the D/G program of
-:mod:`satdyn.robust.scalings` (a cone of side 74) from 20 s to over a minute,
-at each frequency. The margin is bracketed instead by asking, at each
+Spacecraft1u's attitude loop has 9 parameters and 33 repetitions. At 37 (the
+LFT before its counts were brought down) one AB13MD call took 17 s and one
+step of the D/G program of :mod:`satdyn.robust.scalings` (a cone of side 74)
+from 20 s to over a minute, at each frequency. The margin is bracketed instead by asking, at each
 frequency, only the question that matters:
 
 * at infinite frequency, M tends to its real constant part D. Where
