@@ -69,6 +69,9 @@ def add_sample_parser(sub) -> argparse.ArgumentParser:
                         help=f"largest -n accepted (default {MAX_SAMPLES:,}, about 1 GB of results)")
     sample.add_argument("--model", choices=("inverse", "direct"), default=None,
                         help="inverse (forces -> accelerations, default) or direct (accelerations -> forces)")
+    sample.add_argument("--peak", choices=("grid", "refined"), default=None,
+                        help="the peak gain on the frequency grid (default), or refined: also searched at each "
+                             "sample's resonances, never below the grid's (see monte_carlo)")
     sample.add_argument("--at", default="G", metavar="POINT", help=_AT_HELP)
     sample.add_argument("--set", dest="globals", action="append", default=[], metavar="NAME=VALUE",
                         type=_global_assignment,
@@ -126,7 +129,7 @@ def run_sample(args) -> int:
     try:
         result = monte_carlo(umodel, n, seed=args.seed, chunk_size=args.chunk_size, model=args.model,
                              scheduler=scheduler, workers=args.workers, progress=progress, resume=previous,
-                             max_samples=args.max_samples, oversubscribe=args.oversubscribe)
+                             max_samples=args.max_samples, oversubscribe=args.oversubscribe, peak=args.peak)
     except RunInterrupted as err:
         return _interrupted(args, out, err.partial, n, chunk_size)
     except ValueError as err:  # ModelError included: no parameters, invalid samples, a bad --scheduler

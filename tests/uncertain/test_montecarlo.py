@@ -309,6 +309,13 @@ def test_cli_sample_direct_model_and_a_count_in_exponent_form(tmp_path, sc1u):
     assert "200 samples of the direct model" in result.stdout and result.stderr == ""
 
 
+def test_cli_sample_refined_peak(tmp_path, sc1u):
+    result = run(sc1u, "-n", "100", "--peak", "refined", "-o", tmp_path / "r.npz")
+    assert result.returncode == 0, result.stderr
+    assert "refined at the resonances" in result.stdout
+    assert MonteCarloResult.load(tmp_path / "r.npz").peak == "refined"
+
+
 SDT_FILE = """\
 global hubmass
 if isempty(hubmass), hubmass = 100; end
