@@ -8,7 +8,7 @@ from doc_blocks import run_python_blocks
 @pytest.mark.slow
 def test_cmg_workflow_page(examples, monkeypatch, tmp_path):
     ns = run_python_blocks(examples.parent / "docs" / "robust-workflow.md", examples, tmp_path, monkeypatch,
-                           min_blocks=9)
+                           min_blocks=11)
     gain, peaks = ns["gain"], ns["peaks"]
     assert ns["stable"]
     assert gain.nominal <= gain.lower <= gain.upper <= gain.lower * (1 + 1e-3)
@@ -25,3 +25,7 @@ def test_cmg_workflow_page(examples, monkeypatch, tmp_path):
     assert ns["near"].real.max() < 0 < ns["past"].real.max()
     assert ns["worst_gap"] < 1e-6
     assert "residual mass" in ns["_printed"] and "8 rebuilt models, all stable" in ns["_printed"]
+    g = ns["sc_gain"]
+    assert g.nominal <= g.lower <= g.upper <= g.lower * 1.02
+    assert abs(ns["sc_worst_peak"] - g.lower) <= 1e-6 * g.lower        # the rebuilt model reaches it
+    assert max(ns["sc_peaks"]) <= g.upper * (1 + 1e-9)

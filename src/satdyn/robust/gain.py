@@ -44,6 +44,7 @@ import scipy.optimize
 from ..errors import ModelError
 from .blocks import Block, Structure
 from .margins import _check_nominal, _peaks, _physical, _split, analysis_data, initial_grid
+from .large import LARGE, gain_sweep
 from .mu import _ab13md, _Parametrisation, balancing
 
 __all__ = ["WorstCaseGainResult", "worst_case_gain", "wcgain"]
@@ -94,7 +95,7 @@ class WorstCaseGainResult:
         return "\n".join(lines)
 
 
-def worst_case_gain(sys, *, points: int = 40, rtol: float = 1e-3, seed=0) -> WorstCaseGainResult:
+def worst_case_gain(sys, *, points: int = 40, rtol: float = 1e-3, seed=0, gap: float = 5e-3) -> WorstCaseGainResult:
     """Bounds on the peak gain of an uncertain system over its box (MATLAB's ``wcgain``).
 
     Parameters
@@ -108,6 +109,11 @@ def worst_case_gain(sys, *, points: int = 40, rtol: float = 1e-3, seed=0) -> Wor
         Relative tolerance of the local frequency searches.
     seed : int
         Seed of the random starting points of the worst-value search.
+    gap : float
+        On real structures past :data:`~satdyn.robust.large.LARGE` scalars:
+        the relative gap sought between the bounds (the upper bound is sought
+        only below ``(1 + gap)`` times the lower one at each frequency; see
+        :func:`~satdyn.robust.large.gain_sweep`).
 
     Returns
     -------
@@ -148,6 +154,8 @@ def worst_case_gain(sys, *, points: int = 40, rtol: float = 1e-3, seed=0) -> Wor
         improve(omega[i], *neighbours[i])
     if not np.isfinite(best[0]) or _unstable_at(data, param.delta(best[2])) is not None:
         return _not_robustly_stable(data, omega, np.full(omega.size, np.inf), nominal)
+    if all(b.kind == "real" for b in data.structure.blocks) and data.structure.size > LARGE:
+        return _large_gain(data, problem, omega, best, param, nominal, floor, gap, rtol)
     # ---- the upper bound on the grid: an LMI where the scalings of the previous point do not already
     # prove the gain below the worst one found (those points cannot hold the peak)
     ups = np.full(omega.size, np.inf)
@@ -190,6 +198,47 @@ def worst_case_gain(sys, *, points: int = 40, rtol: float = 1e-3, seed=0) -> Wor
 
 
 wcgain = worst_case_gain
+
+
+def _large_gain(data, problem, omega, best, param, nominal, floor, gap, rtol) -> WorstCaseGainResult:
+    """The upper bound on large real structures: certified below (1 + gap) x the lower bound, frequency by
+    frequency (a dense grid and infinity), without an LMI. Where a frequency stays above, the worst values
+    are searched there (the lower bound may have missed it) and the frequencies above the new target are
+    solved again."""
+    lo, hi = omega[omega > 0].min(), omega.max()
+    grid = np.unique(np.concatenate([omega, np.geomspace(lo, hi, 240), [best[1], np.inf]]))
+    m = data.m(grid)
+    todo = np.arange(grid.size)
+    ups = np.full(grid.size, np.inf)
+    for _ in range(3):
+        gain_low = _gain(data, param.delta(best[2]), best[1])
+        target = (1.0 + gap) * gain_low
+        ups[todo] = np.minimum(ups[todo], gain_sweep(problem, m[todo], target, (1.0 + 0.3 * gap) * gain_low,
+                                                     floor))
+        todo = np.flatnonzero(ups > target)
+        if todo.size == 0:
+            break
+        for i in todo[np.argsort(ups[todo])[::-1][:4]]:
+            if not np.isfinite(grid[i]):
+                continue
+            w_lo, w_hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+            cand = _local_worst(data, param, best[2], grid[i], w_lo, min(w_hi, 1e300), rtol)
+            if cand[0] > best[0] and _unstable_at(data, param.delta(cand[2])) is None:
+                best = cand
+    gain_low, w_c, theta = best
+    delta = param.delta(theta)
+    gain_low = _gain(data, delta, w_c)
+    at_c = gain_sweep(problem, data.m([w_c]), (1.0 + gap) * gain_low, (1.0 + 0.3 * gap) * gain_low, floor)[0]
+    k = np.searchsorted(grid, w_c)
+    grid, ups = np.insert(grid, k, w_c), np.insert(ups, k, at_c)
+    if not np.all(np.isfinite(ups)):
+        return _not_robustly_stable(data, omega, np.full(omega.size, np.inf), nominal)
+    upper = max(float(np.max(ups)), gain_low)
+    normalised = _split(data, delta)
+    keep = np.isfinite(grid)
+    g_l = np.where(grid[keep] == w_c, gain_low, np.nan)
+    return WorstCaseGainResult(float(gain_low), upper, float(w_c), _physical(data, normalised, w_c), normalised,
+                               float(np.max(nominal)), grid[keep], ups[keep], g_l, data.sys)
 
 
 def _norm2(x: np.ndarray) -> float:

@@ -175,3 +175,56 @@ def _sweep(struct, m, target: float, start, cold: bool = False, aim: float | Non
 def _to_balanced(scal, s: np.ndarray, n: float):
     d, g = scal
     return d / (s[:, None] * s[None, :]), g / (n * s[:, None] * s[None, :])
+
+
+def gain_sweep(problem, m, target: float, aim: float, scale: float):
+    """Certified bounds of the worst-case gain at each frequency of m, sought below ``target``.
+
+    ``problem`` is :func:`~satdyn.robust.gain.worst_case_gain`'s skewed test
+    (its ``certify`` gives the smallest gamma of given scalings D1, G1 of the
+    uncertainty channels, one generalised eigenvalue). The scalings of the last
+    frequency solved are tried first; where they do not reach the target, the
+    scalings of the mu test of ``diag(Delta, Delta_p)`` on ``diag(I, I /
+    aim) M`` (Delta_p a full complex block: the main loop theorem) come from
+    :func:`~satdyn.robust.scalings.descent`, stopped once that mu is below 1,
+    and are certified through ``problem.certify``. Returns the bounds.
+    """
+    n = problem.r
+    ups = np.empty(len(m))
+    last = None
+    for i, mi in enumerate(m):
+        mp = problem._padded(mi)
+        if last is not None:
+            ups[i] = problem.certify(mp, *last)
+            if ups[i] <= target:
+                continue
+        else:
+            ups[i] = np.inf
+        for gamma, cold in ((aim, False), (aim, True), (target, True)):
+            scaled = mp.copy()
+            scaled[n:, :] /= gamma
+            sq = problem._square(scaled)
+            norm = np.linalg.norm(sq, 2)
+            s = balancing(sq / norm, problem.aug)
+            mb = s[:, None] * (sq / norm) / s[None, :]
+            warm = None
+            if last is not None and not cold:
+                k = sq.shape[0]
+                d0, g0 = np.eye(k, dtype=complex), np.zeros((k, k), complex)
+                d0[:n, :n], g0[:n, :n] = last
+                warm = _to_balanced((d0, g0), s, norm)
+            # warm, the descent stops once below 1; cold (where warm failed), it goes to its end
+            _, db, gb = descent(mb, problem.aug, target=0.0 if cold else 1.0 / norm, start=warm)
+            d, g = s[:, None] * db * s[None, :], norm * s[:, None] * gb * s[None, :]
+            dp = np.real(d[n, n])
+            if dp <= 0:
+                continue
+            cand = (d[:n, :n] / dp, g[:n, :n] / dp)
+            value = problem.certify(mp, *cand)
+            if value < ups[i]:
+                ups[i], last = value, cand
+            if ups[i] <= target:
+                break
+        if ups[i] > target and problem.struct.size <= PROGRAM:
+            ups[i] = min(ups[i], problem.bound(mi, scale))     # the semidefinite program, affordable here
+    return ups

@@ -109,8 +109,13 @@ class _Data:
     slices: list
 
     def m(self, omega) -> np.ndarray:
-        """The whole M(j w) (Delta channels first): shape (F, r + outputs, r + inputs)."""
-        return response(self.a, self.b, self.c, self.d, omega)
+        """The whole M(j w) (Delta channels first): shape (F, r + outputs, r + inputs); D at infinity."""
+        omega = np.atleast_1d(np.asarray(omega, dtype=float))
+        finite = np.isfinite(omega)
+        out = np.broadcast_to(self.d.astype(complex), (omega.size,) + self.d.shape).copy()
+        if np.any(finite):
+            out[finite] = response(self.a, self.b, self.c, self.d, omega[finite])
+        return out
 
     def m_delta(self, omega) -> np.ndarray:
         """M_zw(j w) at each frequency (rad/s); its limit D_zw at an infinite one."""
