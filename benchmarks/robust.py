@@ -2,9 +2,9 @@
 
 Run from the repository root, after ``pip install ".[test]"``::
 
-    python benchmarks/robust.py                 # both loops: robstab, wcgain (FOUR_CMGs), the Monte Carlos
+    python benchmarks/robust.py                 # both loops: robstab, wcgain, the Monte Carlos
     python benchmarks/robust.py -n 1000 --repeat 3 -o robust.json
-    python benchmarks/robust.py --no-robstab    # FOUR_CMGs' wcgain and the Monte Carlos only
+    python benchmarks/robust.py --no-robstab    # wcgain and the Monte Carlos only
     python benchmarks/robust.py --loops spacecraft1u
 
 Two loops:
@@ -15,8 +15,8 @@ Two loops:
   on the attitude loop's output sensitivity;
 * Spacecraft1u's attitude loop (9 parameters, 33 repetitions; the second
   loop of docs/robust-workflow.md): the hub's rotations, double integrators
-  and a PD with roll-off on each axis. ``robstab`` only (``wcgain`` does not
-  handle this structure yet).
+  and a PD with roll-off on each axis. ``robstab`` on the closed loop,
+  ``wcgain`` on its output sensitivity.
 
 ``wcgain`` gives guaranteed bounds, ``robstab`` a certified lower bound of
 the margin (at the frequencies it evaluates and at infinity) and values that
@@ -32,7 +32,7 @@ and in the same run:
   bisection. Its minimum is an upper estimate of the margin, with no lower
   bound; its distance to robstab's upper bound shows what sampling directions
   finds;
-* the largest sampled peak of the sensitivity (FOUR_CMGs), from
+* the largest sampled peak of the sensitivity, from
   python-control's frequency response on a log grid refined around the
   critical frequency.
 
@@ -84,7 +84,7 @@ def cmg_loop():
 
 
 def spacecraft_loop():
-    """The closed attitude loop of Spacecraft1u in docs/robust-workflow.md."""
+    """The closed attitude loop of Spacecraft1u in docs/robust-workflow.md and its output sensitivity."""
     import control
 
     import satdyn
@@ -100,7 +100,8 @@ def spacecraft_loop():
     z3 = np.zeros((3, 3))
     double = control.ss(np.block([[z3, np.eye(3)], [z3, z3]]), np.vstack([z3, np.eye(3)]),
                         np.hstack([np.eye(3), z3]), z3)
-    return feedback(double * plant * pd, np.eye(3)).reduced()
+    loop = double * plant * pd
+    return feedback(loop, np.eye(3)).reduced(), feedback(np.eye(3), loop).reduced()
 
 
 def _lost(closed, normalised: dict) -> bool:
@@ -182,7 +183,7 @@ def main(argv=None) -> int:
     if "four_cmgs" in args.loops:
         loops["four_cmgs"] = cmg_loop()
     if "spacecraft1u" in args.loops:
-        loops["spacecraft1u"] = (spacecraft_loop(), None)
+        loops["spacecraft1u"] = spacecraft_loop()
     runs = []
     for _ in range(args.repeat):
         run = {"load": os.getloadavg()[0]}
