@@ -181,15 +181,15 @@ def test_appendages_without_a_joint_share_the_default_one():
     assert all(j is joints[0] for j in joints) and joints[0] == satdyn.description.Clamped()
 
 
-def test_bulk_allocation_moves_what_it_made_to_the_oldest_generation():
+def test_bulk_allocation_moves_what_it_made_to_the_oldest_generation(monkeypatch):
     import gc
 
-    from satdyn.core.tree import bulk_allocation
+    from satdyn.core.tree import PROMOTE_AFTER, bulk_allocation
 
     enabled = gc.isenabled()
     with bulk_allocation():
         assert not gc.isenabled()
-        made = [[k] for k in range(1000)]
+        made = [[k] for k in range(PROMOTE_AFTER + 1000)]
     assert gc.isenabled() == enabled
     assert gc.get_count()[0] < 100  # not left in the youngest generation to be visited again
     assert gc.is_tracked(made[0]) and gc.get_freeze_count() == 0
@@ -197,10 +197,17 @@ def test_bulk_allocation_moves_what_it_made_to_the_oldest_generation():
     try:
         frozen = gc.get_freeze_count()
         with bulk_allocation():
-            more = [[k] for k in range(10)]
+            more = [[k] for k in range(PROMOTE_AFTER + 1000)]
         assert gc.get_freeze_count() == frozen and more
     finally:
         gc.unfreeze()
+    # a small block (a model built in a loop) leaves the young generations as they were
+    calls = []
+    monkeypatch.setattr(gc, "freeze", lambda: calls.append("freeze"))
+    gc.collect()
+    with bulk_allocation():
+        few = [[k] for k in range(100)]
+    assert calls == [] and few
 
 
 def test_objects_made_in_python_still_check_themselves():

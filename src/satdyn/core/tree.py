@@ -35,6 +35,10 @@ from .locations import Locations
 __all__ = ["Topology", "LocalData", "FlatTree", "flatten", "place", "identifier", "rotations", "bulk_allocation"]
 
 
+#: Objects left by a :func:`bulk_allocation` block above which they go to the oldest generation at once.
+PROMOTE_AFTER = 50_000
+
+
 @contextmanager
 def bulk_allocation():
     """Pause the cyclic garbage collector while many small objects are created.
@@ -50,7 +54,10 @@ def bulk_allocation():
     the block cost as much as a third of validating a large description. They
     are collected as usual by the next full collection. Objects of the caller
     still young at that point are promoted with them, as surviving a collection
-    would have done. Where the process keeps objects frozen itself
+    would have done. This is done only after a block that left more than
+    :data:`PROMOTE_AFTER` new objects: a small build (a model in a loop) leaves the
+    collector as it found it, so that garbage of the caller made between builds is
+    collected young as usual. Where the process keeps objects frozen itself
     (``gc.get_freeze_count() > 0``), nothing is moved: unfreezing would release them.
     """
     enabled = gc.isenabled()
@@ -58,7 +65,7 @@ def bulk_allocation():
     try:
         yield
     finally:
-        if gc.get_freeze_count() == 0:
+        if gc.get_count()[0] > PROMOTE_AFTER and gc.get_freeze_count() == 0:
             gc.freeze()
             gc.unfreeze()
         if enabled:

@@ -160,7 +160,7 @@ class MonteCarloResult:
 
         One key per attribute (see the class: same names, shapes and units),
         plus ``format`` = ``"satdyn-montecarlo-1"``. Text (``format``,
-        ``name``, ``model``, ``scheduler``) is stored as 0-d str arrays, the
+        ``name``, ``model``, ``scheduler``, ``peak``) is stored as 0-d str arrays, the
         labels (``parameter_names``, ``channels``) as 1-d str arrays and the
         scalars as 0-d arrays, so ``numpy.load(path)`` reads it without pickles.
         """
