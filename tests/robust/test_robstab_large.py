@@ -1,4 +1,4 @@
-"""robstab's handling of ill-posedness and its method for large real structures, on small closed forms."""
+"""Ill-posedness in robstab, and the methods of robstab and wcgain for large real structures, on small cases."""
 
 import control
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 from numpy.testing import assert_allclose
 from reference.two_carts import two_carts
 
-from satdyn.robust import margins, robust_stability
+from satdyn.robust import gain, margins, robust_stability, wcgain
 from satdyn.robust.blocks import structure
 from satdyn.robust.mu import lower_bound
 from satdyn.robust.scalings import DGProgram, certified_beta, descent
@@ -66,6 +66,7 @@ def test_descent_certifies_its_bound_and_stops_at_the_target():
     assert stop <= 1.2 * best
 
 
+@pytest.mark.slow
 def test_large_method_on_the_two_carts(monkeypatch):
     # the method of large structures, forced on a small one: the masses' ill-posedness (m = 0, normalised
     # -5) comes after the finite crossing at 575 rad/s, which the method must still find (MATLAB: 2.8864)
@@ -75,3 +76,16 @@ def test_large_method_on_the_two_carts(monkeypatch):
     assert r.upper / r.lower - 1 <= 5e-3
     assert abs(r.critical_frequency - 575.0339) < 0.05
     assert abs(r.crossing_pole.real) < 1e-6 * abs(r.crossing_pole)
+
+
+@pytest.mark.slow
+def test_large_gain_method_on_the_two_carts(monkeypatch):
+    # the two carts' sensitivity by the method of large structures, forced on this small one; the general
+    # method gives 1.5154949 / 1.5154950 at 342.0 rad/s, which test_wcgain.py checks against a dense
+    # sampling of the plant written out
+    monkeypatch.setattr(gain, "LARGE", 0)
+    _, p, c = two_carts()
+    r = wcgain(feedback(1, p * c))
+    assert r.lower <= 1.5154950 * (1 + 1e-6) and r.upper >= 1.5154949 * (1 - 1e-6)
+    assert r.upper / r.lower - 1 <= 5e-3
+    assert abs(r.critical_frequency - 342.0) < 1.0
