@@ -158,6 +158,26 @@ def test_the_refined_peak_is_the_top_of_a_dense_scan(umodel, model):
         assert fine.peak_gain[i] >= sv.max() * (1 - 1e-6)
 
 
+def test_the_refined_peak_of_a_tree_with_ports(tmp_path):
+    # a flexible mast carrying bodies at its ports (a PortedModel), hub mass uncertain: the peak found
+    # is the SVD of the dense state-space model's response at that frequency (a direct solve:
+    # python-control's evaluation loses 4e-7 on this model, whose (jw - A) has a condition of 6e14)
+    text = ((satdyn.EXAMPLES / "FlexibleMast.yaml").read_text()
+            .replace("  mass: 400.0\n", "  mass: {nominal: 400.0, percentage: 10}\n", 1))
+    assert "percentage" in text
+    (tmp_path / "mast.yaml").write_text(text)
+    um = uncertain_model(tmp_path / "mast.yaml")
+    omega = np.geomspace(1.0, 1e3, 30)
+    grid = monte_carlo(um, 4, seed=2, omega=omega)
+    fine = monte_carlo(um, 4, seed=2, omega=omega, peak="refined")
+    assert (fine.peak_gain >= grid.peak_gain).all() and fine.peak_gain.max() > 1.01 * grid.peak_gain.max()
+    for i in range(4):
+        sys_ = um.model_at(fine.values[i]).inverse_model()
+        a, b, c, d = (np.asarray(x) for x in (sys_.A, sys_.B, sys_.C, sys_.D))
+        response = c @ np.linalg.solve(1j * fine.peak_frequency[i] * np.eye(len(a)) - a, b) + d
+        assert fine.peak_gain[i] == pytest.approx(np.linalg.svd(response, compute_uv=False)[0], rel=1e-10)
+
+
 def test_the_refined_peak_does_not_depend_on_the_grid(umodel, refined, serial):
     # the grid's peak misses the tops of resonances between its points; refined, a coarse grid
     # (the envelope's) gives the peak of a fine one

@@ -124,9 +124,15 @@ def singular_values(m: np.ndarray) -> np.ndarray:
     return sv
 
 
+def _any_direct_response(sm, s) -> np.ndarray:
+    """M(s) of a :class:`StructuredModel` or of a tree with ports (a ``PortedModel``, condensed from the tips)."""
+    from .ports import direct_response as dispatched   # core/ports.py imports this module
+    return dispatched(sm, s)
+
+
 def _largest_gain(sm: StructuredModel, omega: np.ndarray, model: str) -> np.ndarray:
     """The largest singular value of the model at the real frequencies ``omega`` (*batch, F), by the SVD."""
-    m = direct_response(sm, 1j * omega)
+    m = _any_direct_response(sm, 1j * omega)
     sv = np.linalg.svd(m, compute_uv=False)
     return 1.0 / sv[..., -1] if model == "inverse" else sv[..., 0]
 
@@ -143,7 +149,7 @@ def _gain_below(sm: StructuredModel, omega: np.ndarray, model: str) -> np.ndarra
     (lambda_2 / lambda_1)^(2 k) relative, which near a lightly damped resonance, where one mode
     dominates, is tiny. A few batched products, where the SVD costs tens of microseconds a matrix.
     """
-    h = direct_response(sm, 1j * omega)
+    h = _any_direct_response(sm, 1j * omega)
     if model == "inverse":
         h = np.linalg.inv(h)
     a = np.conj(np.swapaxes(h, -1, -2)) @ h
