@@ -186,7 +186,11 @@ def test_the_refined_peak_does_not_depend_on_the_grid(umodel, refined, serial):
     ends = monte_carlo(umodel, 500, seed=7, chunk_size=250, omega=OMEGA[[0, -1]], peak="refined")
     assert_allclose(ends.peak_gain, refined.peak_gain, rtol=1e-6)
     assert refined.peak == "refined" and serial.peak == "grid"
-    assert "refined at the resonances" in "\n".join(refined.summary())
+    text = "\n".join(refined.summary())
+    assert "refined at the resonances" in text
+    # the nominal's peak in parentheses is the grid's, and says so
+    nominal = f"({refined.nominal_sv[0].max():.6g} on the grid)"
+    assert nominal in text and nominal not in "\n".join(serial.summary())
 
 
 def test_a_refined_run_resumes_and_saves(umodel, refined, tmp_path):

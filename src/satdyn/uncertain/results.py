@@ -220,8 +220,9 @@ class MonteCarloResult:
         for k, axis in enumerate("xyz"):
             out.append(f"  centre of mass {axis}      {_range(self.total_cg[:, k])} m "
                        f"({self.nominal_total_cg[k]:.6g})")
-        out += [f"  peak singular value   {_range(self.peak_gain)} ({nominal_peak:.6g})",
-                f"    at                  {_range(self.peak_frequency)} rad/s ({at:.6g}), on a grid of "
+        on_grid = " on the grid" if self.peak == "refined" else ""   # the nominal's peak is not refined
+        out += [f"  peak singular value   {_range(self.peak_gain)} ({nominal_peak:.6g}{on_grid})",
+                f"    at                  {_range(self.peak_frequency)} rad/s ({at:.6g}{on_grid}), on a grid of "
                 f"{len(self.omega)} frequencies from {self.omega.min():.3g} to {self.omega.max():.3g} rad/s"
                 + (", refined at the resonances" if self.peak == "refined" else "")]
         out.append("")
