@@ -8,8 +8,9 @@ printed (in the SDT user guide v1.3; complex eigenvalues
 Marks, each explained in docs/examples.md:
 
 ``~x``
-    round-off (an eigenvalue's real part 1e-15, its damping 1e-17): satdyn's
-    number is round-off too (``|x| < 1e-9``), not the same round-off.
+    round-off (an eigenvalue's real part 1e-15, its damping 1e-17), or a trace
+    as small that the listing does not fix: satdyn's number is below 1e-9 too,
+    not the same.
 ``a>b``
     the guide prints ``a`` where satdyn prints the exact ``b`` (MATLAB's
     rank decisions in ``minreal``; an entry garbled by the extraction).
@@ -19,6 +20,59 @@ Marks, each explained in docs/examples.md:
 """
 
 from __future__ import annotations
+
+#: Section 3.4, Spacecraft1.m (satdyn.sessions.spacecraft1): the states removed, TotalCg, damp(Mi).
+SPACECRAFT1 = [
+    ("Md = minreal(model.direct_model())", "2"),
+    ("model.total_cg", "0.1909 0.3909 0"),
+    ("print(modes_table(Mi))", """
+        -4.03e-02 8.03e+00 5.02e-03 8.03e+00
+        -4.03e-02 -8.03e+00 5.02e-03 8.03e+00
+        -5.07e-02 9.03e+00 5.61e-03 9.03e+00
+        -5.07e-02 -9.03e+00 5.61e-03 9.03e+00
+        -9.64e-02 1.70e+01 5.67e-03 1.70e+01
+        -9.64e-02 -1.70e+01 5.67e-03 1.70e+01
+        -1.09e-01 1.80e+01 6.02e-03 1.80e+01
+        -1.09e-01 -1.80e+01 6.02e-03 1.80e+01
+        -1.11e-01 2.09e+01 5.29e-03 2.09e+01
+        -1.11e-01 -2.09e+01 5.29e-03 2.09e+01"""),
+]
+
+#: Section 3.6, Spacecraft5.m (satdyn.sessions.spacecraft5): damp of the minimal direct model (the
+#: OCR text scatters its last two rows; rebuilt) and damp(Mi). The guide prints the direct model's
+#: two gyroscopic integrators as round-off real poles, 1.36e-15 and -5.68e-15, with the damping of
+#: their round-off sign (-1, +1); satdyn prints them as exact zeros with no damping ("-"): their
+#: eigenvalue and frequency are compared as round-off, the sign's damping is not a number. The
+#: gyroscopic mode's real part and damping (-2.14e-11, 2.32e-10) are a trace of the flexible modes'
+#: damping that the data the listing fixes do not set: compared as below 1e-9 (``~``).
+SPACECRAFT5 = [
+    ("print(modes_table(Md))", """
+        ~1.36e-15 ~1.36e-15
+        ~-5.68e-15 ~5.68e-15
+        -4.00e-02 8.00e+00 5.00e-03 8.00e+00
+        -4.00e-02 -8.00e+00 5.00e-03 8.00e+00
+        -4.00e-02 8.00e+00 5.00e-03 8.00e+00
+        -4.00e-02 -8.00e+00 5.00e-03 8.00e+00
+        -7.50e-02 1.50e+01 5.00e-03 1.50e+01
+        -7.50e-02 -1.50e+01 5.00e-03 1.50e+01
+        -7.50e-02 1.50e+01 5.00e-03 1.50e+01
+        -7.50e-02 -1.50e+01 5.00e-03 1.50e+01
+        -1.00e-01 2.00e+01 5.00e-03 2.00e+01
+        -1.00e-01 -2.00e+01 5.00e-03 2.00e+01"""),
+    ("print(modes_table(Mi))", """
+        ~-2.14e-11 9.21e-02 ~2.32e-10 9.21e-02
+        ~-2.14e-11 -9.21e-02 ~2.32e-10 9.21e-02
+        -4.03e-02 8.03e+00 5.02e-03 8.03e+00
+        -4.03e-02 -8.03e+00 5.02e-03 8.03e+00
+        -5.06e-02 9.02e+00 5.61e-03 9.02e+00
+        -5.06e-02 -9.02e+00 5.61e-03 9.02e+00
+        -9.62e-02 1.70e+01 5.67e-03 1.70e+01
+        -9.62e-02 -1.70e+01 5.67e-03 1.70e+01
+        -1.09e-01 1.80e+01 6.02e-03 1.80e+01
+        -1.09e-01 -1.80e+01 6.02e-03 1.80e+01
+        -1.11e-01 2.09e+01 5.29e-03 2.09e+01
+        -1.11e-01 -2.09e+01 5.29e-03 2.09e+01"""),
+]
 
 #: Section 3.7, FOUR_CMGs.m (satdyn.sessions.fourcmgs).
 FOUR_CMGS = [
@@ -118,6 +172,7 @@ SPACECRAFT1U = [
 ]
 
 #: session name -> its listing.
-LISTINGS = {"fourcmgs": FOUR_CMGS, "roboticarm": SPACE_ROBOTIC_ARM, "spacecraft1u": SPACECRAFT1U}
+LISTINGS = {"spacecraft1": SPACECRAFT1, "spacecraft5": SPACECRAFT5, "fourcmgs": FOUR_CMGS,
+            "roboticarm": SPACE_ROBOTIC_ARM, "spacecraft1u": SPACECRAFT1U}
 #: Arguments of a session's run() in the test (fewer samples for Figure 3.8: the listing has no sampled number).
 RUN_ARGS = {"spacecraft1u": {"samples": 8}}

@@ -15,6 +15,8 @@ from satdyn.sessions import SESSIONS  # noqa: E402
 
 #: A number, not the digits of a name (``y12``, ``u3``, ``CMG #1``).
 NUMBER = re.compile(r"(?<![\w.#])[-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?")
+#: What a modes table writes after a mode at exactly 0 ("rigid-body mode at 0"): words, not numbers.
+MODE_AT_ZERO = re.compile(r"\s+(?:[a-z-]+ mode|integrator) at 0$")
 #: Round-off, as the guide's 1e-15 real parts of undamped eigenvalues.
 ROUND_OFF = 1e-9
 
@@ -31,6 +33,7 @@ def output_numbers(text: str, anchor: str) -> list[str]:
         if line.startswith("... ") or line.startswith("[figure") or line.startswith("% "):
             continue
         line = re.sub(r"(\d) ([+-]) (\d)", r"\1 \2\3", line)    # "-3.0e+01 + 3.8e+01i" -> two numbers
+        line = MODE_AT_ZERO.sub("", line)
         out += NUMBER.findall(line)
     return out
 
@@ -102,3 +105,6 @@ def test_the_comparison_fails_when_a_number_moves():
     table = ">>> Md = model.direct_model()\n        u1    u12\ny1    1400  523.7\ny12  -5.646e-17  2464"
     assert output_numbers(table, "Md =") == ["1400", "523.7", "-5.646e-17", "2464"]   # not the labels' digits
     assert agrees("0.0120", "0.01199") and not agrees("0.0120", "0.01194")
+    zeros = ">>> print(modes_table(Md))\n      0          -          0  integrator at 0\n" \
+            "      0          -          0  rigid-body mode at 0"
+    assert output_numbers(zeros, "print(modes_table(Md))") == ["0", "0", "0", "0"]   # the notes' words

@@ -1,6 +1,6 @@
 % APPENDAGE1.m -- the solar array of Spacecraft3.m (and Spacecraft4.m) described
 % in its own data file (SDT user guide, section 3.5, remark; Table 3.2, line 7).
-% Illustrative data authored for satdyn, not the original toolbox's.
+% Data fitted by scripts/fit_spacecraft1.py, not the original toolbox's.
 %
 % A data file describes a rigid main body (MB) and its appendages, and a flexible
 % body cannot be a main body: the array is split into its rigid root -- the yoke
@@ -26,12 +26,12 @@ SA{1}.TM = eye(3);
 SA{1}.pivot = 0;
 SA{1}.cg = [1.1; 0; 0];           % 45 kg at 1.1 m + 5 kg at 0.1 m = 50 kg at 1 m
 SA{1}.m = 45;
-% with the yoke, the inertia of Spacecraft2's array at its cg: [8.0 16.7 20.8]
-SA{1}.Ixx = 7.95; SA{1}.Iyy = 12.15; SA{1}.Izz = 16.25;
+% with the yoke, the inertia of Spacecraft2's array at its cg: [11.95 22.55 22.38]
+SA{1}.Ixx = 11.9; SA{1}.Iyy = 18; SA{1}.Izz = 17.83;
 SA{1}.Ixy = 0; SA{1}.Ixz = 0; SA{1}.Iyz = 0;
 SA{1}.flex = 2;                   % participation factors given at P
-SA{1}.L = [0   0    3.5   0    -5.5  0;     % out-of-plane bending
-           0   4.94 0     0     0    4.18;  % in-plane bending
-           0   0    0     2.6   0    0];    % torsion about x_a
+SA{1}.L = [-1.063 -1.244  2.996  0.247 -4.698 -0.332; % out-of-plane bending
+             0.74  3.093  1.357  0.781 -3.384  5.234; % in-plane bending
+                0      0      0  2.291      0      0]; % torsion about x_a
 SA{1}.wi = [8 15 20];             % rad/s
 SA{1}.z = [0.005 0.005 0.005];

@@ -1,5 +1,5 @@
 # APPENDAGE1 -- the solar array of Spacecraft3 (and Spacecraft4) in its own file
-# (SDT user guide, section 3.5, remark). Illustrative data authored for satdyn,
+# (SDT user guide, section 3.5, remark). Data fitted by scripts/fit_spacecraft1.py,
 # not the original toolbox's. A flexible body cannot be a hub: the array is its
 # rigid root (the yoke and drive, 5 kg) carrying the flexible panel clamped at
 # the hinge P, with the modal data of Spacecraft2's array; masses, centres of
@@ -17,12 +17,12 @@ appendages:
       type: flexible
       mass: 45.0
       cg: [1.1, 0.0, 0.0]           # 45 kg at 1.1 m + 5 kg at 0.1 m = 50 kg at 1 m
-      inertia: {xx: 7.95, yy: 12.15, zz: 16.25}
+      inertia: {xx: 11.9, yy: 18, zz: 17.83}
       modes:
         reference: anchor           # L_P (SDT flex = 2)
         participation:
-          - [0, 0, 3.5, 0, -5.5, 0]       # out-of-plane bending
-          - [0, 4.94, 0, 0, 0, 4.18]      # in-plane bending
-          - [0, 0, 0, 2.6, 0, 0]          # torsion about x_a
+          - [-1.063, -1.244, 2.996, 0.247, -4.698, -0.332] # out-of-plane bending
+          - [0.74, 3.093, 1.357, 0.781, -3.384, 5.234] # in-plane bending
+          - [0, 0, 0, 2.291, 0, 0]        # torsion about x_a
         frequencies: [8, 15, 20]    # rad/s
         damping: [0.005, 0.005, 0.005]

@@ -1,5 +1,5 @@
 # Spacecraft2 -- Spacecraft1 with the solar array on a revolute joint about z_a,
-# tilted by 10 degrees (SDT user guide, section 3.5). Illustrative data authored for satdyn, not the
+# tilted by 10 degrees (SDT user guide, section 3.5). Data fitted by scripts/fit_spacecraft1.py, not the
 # original toolbox's: a torsion mode of each appendage has the same frequency
 # and acts about the same platform axis, so one flexible mode is uncontrollable.
 name: Spacecraft2
@@ -7,7 +7,7 @@ hub:
   name: Platform
   mass: 100.0                       # kg
   cg: [0.3245, 0.0645, 0.0]         # [OB] in the hub frame (m)
-  inertia: {xx: 150, yy: 100, zz: 120, xy: 2, xz: 0, yz: 0}   # at B (kg m^2)
+  inertia: {xx: 38.25, yy: 54.34, zz: 71.76, xy: -20.3, xz: -8.16, yz: 7.778} # at B (kg m^2)
 appendages:
   - name: Solar Array
     anchor: [0.0, 1.0, 0.0]         # P in the hub frame (m)
@@ -17,13 +17,13 @@ appendages:
       type: flexible
       mass: 50.0
       cg: [1.0, 0.0, 0.0]           # [PA] in the appendage frame (m)
-      inertia: {xx: 8.0, yy: 16.7, zz: 20.8}
+      inertia: {xx: 11.95, yy: 22.55, zz: 22.38}
       modes:
         reference: anchor           # L_P (SDT flex = 2)
         participation:
-          - [0, 0, 3.5, 0, -5.5, 0]       # out-of-plane bending
-          - [0, 4.94, 0, 0, 0, 4.18]      # in-plane bending
-          - [0, 0, 0, 2.6, 0, 0]          # torsion about x_a
+          - [-1.063, -1.244, 2.996, 0.247, -4.698, -0.332] # out-of-plane bending
+          - [0.74, 3.093, 1.357, 0.781, -3.384, 5.234] # in-plane bending
+          - [0, 0, 0, 2.291, 0, 0]        # torsion about x_a
         frequencies: [8, 15, 20]    # rad/s
         damping: [0.005, 0.005, 0.005]
   - name: Antenna
@@ -33,12 +33,12 @@ appendages:
       type: flexible
       mass: 20.0
       cg: [0.0, 1.0, 0.0]
-      inertia: {xx: 6.7, yy: 4.0, zz: 7.5}
+      inertia: {xx: 8.896, yy: 11.72, zz: 15.8}
       modes:
         reference: anchor
         participation:
-          - [0, 0, 0.3, 2.0, 0, 0]        # bending in z_a
-          - [3.7, 0, 0, 0, 0, -3.32]      # bending in x_a
-          - [0, 0, 0, 0, 1.7, 0]          # torsion about y_a
+          - [-0.349, 0.013, -0.287, 2.078, 0.392, -1.619] # bending in z_a
+          - [2.064, 0.225, -1.198, -1.984, -1.406, -4.394] # bending in x_a
+          - [0, 0, 0, 0, 0.806, 0]        # torsion about y_a
         frequencies: [8, 15, 20]
         damping: [0.005, 0.005, 0.005]

@@ -1,13 +1,13 @@
 % Spacecraft3.m -- the assembly of Spacecraft2.m, with the solar array
 % described in its own data file, APPENDAGE1.m (Satellite Dynamics Toolbox user
-% guide, section 3.5, remark). Illustrative data authored for satdyn, not the
+% guide, section 3.5, remark). Data fitted by scripts/fit_spacecraft1.py, not the
 % original toolbox's; the model is exactly that of Spacecraft2.m.
 
 MB.Name = 'Platform';
 MB.cg = [0.3245; 0.0645; 0];      % [OB] in (O,X,Y,Z) (m)
 MB.m = 100;                       % mass (kg)
-MB.Ixx = 150; MB.Iyy = 100; MB.Izz = 120;   % inertia at B (kg m^2)
-MB.Ixy = 2; MB.Ixz = 0; MB.Iyz = 0;
+MB.Ixx = 38.25; MB.Iyy = 54.34; MB.Izz = 71.76; % inertia at B (kg m^2)
+MB.Ixy = -20.3; MB.Ixz = -8.16; MB.Iyz = 7.778;
 
 nappend = 2;
 
@@ -28,11 +28,11 @@ SA{2}.TM = [-1 0 0; 0 -1 0; 0 0 1];
 SA{2}.pivot = 0;
 SA{2}.cg = [0; 1; 0];
 SA{2}.m = 20;
-SA{2}.Ixx = 6.7; SA{2}.Iyy = 4.0; SA{2}.Izz = 7.5;
+SA{2}.Ixx = 8.896; SA{2}.Iyy = 11.72; SA{2}.Izz = 15.8;
 SA{2}.Ixy = 0; SA{2}.Ixz = 0; SA{2}.Iyz = 0;
 SA{2}.flex = 2;
-SA{2}.L = [0    0  0.3  2.0  0    0;       % bending in z_a
-           3.7  0  0    0    0   -3.32;    % bending in x_a
-           0    0  0    0    1.7  0];      % torsion about y_a
+SA{2}.L = [-0.349  0.013 -0.287  2.078  0.392 -1.619; % bending in z_a
+            2.064  0.225 -1.198 -1.984 -1.406 -4.394; % bending in x_a
+                0      0      0      0  0.806      0]; % torsion about y_a
 SA{2}.wi = [8 15 20];
 SA{2}.z = [0.005 0.005 0.005];

@@ -1,13 +1,13 @@
 # Spacecraft3 -- the assembly of Spacecraft2, with the solar array described in
 # its own file, APPENDAGE1.yaml (SDT user guide, section 3.5, remark).
-# Illustrative data authored for satdyn, not the original toolbox's; the model
+# Data fitted by scripts/fit_spacecraft1.py, not the original toolbox's; the model
 # is exactly that of Spacecraft2.
 name: Spacecraft3
 hub:
   name: Platform
   mass: 100.0                       # kg
   cg: [0.3245, 0.0645, 0.0]         # [OB] in the hub frame (m)
-  inertia: {xx: 150, yy: 100, zz: 120, xy: 2, xz: 0, yz: 0}   # at B (kg m^2)
+  inertia: {xx: 38.25, yy: 54.34, zz: 71.76, xy: -20.3, xz: -8.16, yz: 7.778} # at B (kg m^2)
 appendages:
   - name: Solar Array
     anchor: [0.0, 1.0, 0.0]         # P in the hub frame (m)
@@ -21,12 +21,12 @@ appendages:
       type: flexible
       mass: 20.0
       cg: [0.0, 1.0, 0.0]
-      inertia: {xx: 6.7, yy: 4.0, zz: 7.5}
+      inertia: {xx: 8.896, yy: 11.72, zz: 15.8}
       modes:
         reference: anchor
         participation:
-          - [0, 0, 0.3, 2.0, 0, 0]        # bending in z_a
-          - [3.7, 0, 0, 0, 0, -3.32]      # bending in x_a
-          - [0, 0, 0, 0, 1.7, 0]          # torsion about y_a
+          - [-0.349, 0.013, -0.287, 2.078, 0.392, -1.619] # bending in z_a
+          - [2.064, 0.225, -1.198, -1.984, -1.406, -4.394] # bending in x_a
+          - [0, 0, 0, 0, 0.806, 0]        # torsion about y_a
         frequencies: [8, 15, 20]
         damping: [0.005, 0.005, 0.005]
