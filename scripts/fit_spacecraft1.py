@@ -291,9 +291,10 @@ FILES = ["Spacecraft1", "Spacecraft2", "Spacecraft3", "Spacecraft4", "Spacecraft
          "Spacecraft1_debris", "APPENDAGE1"]
 
 
-def _with_comment(old: str, code: str) -> str:
-    """``code`` in place of the code of line ``old``, its indentation and trailing comment kept at their column."""
-    indent = old[: len(old) - len(old.lstrip())]
+def _with_comment(old: str, code: str, indent: str | None = None) -> str:
+    """``code`` in place of the code of line ``old``, its indentation (or ``indent``) and trailing comment kept."""
+    if indent is None:
+        indent = old[: len(old) - len(old.lstrip())]
     mark = "%" if old.lstrip().startswith(("SA{", "MB.")) or "%" in old and "#" not in old else "#"
     k = old.find(mark, len(indent))
     if k < 0:
@@ -316,10 +317,12 @@ def _m_block(lines, start, i, data):
             lines[k] = _with_comment(lines[k], f"SA{{{i}}}.Ixx = {_num(d[0])}; SA{{{i}}}.Iyy = {_num(d[1])}; "
                                                f"SA{{{i}}}.Izz = {_num(d[2])};")
         elif line.startswith(f"SA{{{i}}}.L = [") and "L" in data:
-            for r, row in enumerate(data["L"]):          # the continuation rows keep their indentation
+            start = lines[k][: len(lines[k]) - len(line)]
+            for r, row in enumerate(data["L"]):          # the continuation rows aligned under the first
                 code = ("" if r else f"SA{{{i}}}.L = [") + " ".join(f"{_num(v):>6}" for v in row)
                 code += "];" if r == len(data["L"]) - 1 else ";"
-                lines[k + r] = _with_comment(lines[k + r], code)
+                indent = start + ("" if r == 0 else " " * len(f"SA{{{i}}}.L = ["))
+                lines[k + r] = _with_comment(lines[k + r], code, indent)
             k += len(data["L"]) - 1
         elif line.startswith(f"SA{{{i}}}.P =") and "P" in data:
             lines[k] = _with_comment(lines[k], f"SA{{{i}}}.P = [{_row(data['P'], '; ')}];")
