@@ -77,6 +77,7 @@ START = np.r_[150, 100, 120, 2, 0, 0,                        # hub inertia at B:
               0, 0, 0.3, 2.0, 0, 0, 3.7, 0, 0, 0, 0, -3.32, 1.7,    # antenna: 2 bending rows, torsion
               5.0, 0.3,                                             # wheels: mass (kg), distance (m)
               8.0, 16.7, 20.8, 6.7, 4.0, 7.5]                       # appendage inertias at A (diagonal)
+BOX = 0.1                                                      # Spacecraft1u's box: masses and centres of mass +-10 %
 PULL = 0.01                                                    # weight of the pull to START's factors
 LOW = np.r_[[1.0] * 3, [-50.0] * 3, [-10.0] * 26, 1.5, 0.05, [0.5] * 6]
 HIGH = np.r_[[1000.0] * 3, [50.0] * 3, [10.0] * 26, 20.0, 1.0, [100.0] * 6]
@@ -228,7 +229,7 @@ def constraints(p, margin: float = 0.05) -> np.ndarray:
     gram = [np.swapaxes(lp, -1, -2) @ lp for lp in (l1, l2)]
     residual = [rigid_mass_at(fc * c, fm * m, inertia) - lpl
                 for (_, _, m, c), inertia, lpl in ((ARRAY, i1, gram[0]), (ANTENNA, i2, gram[1]))
-                for fm in (0.9, 1.1) for fc in (0.9, 1.1)]
+                for fm in (1 - BOX, 1 + BOX) for fc in (1 - BOX, 1 + BOX)]
     residual.append(rigid_mass_at(ARRAY[3], ARRAY[2], i1) - rigid_mass_at(YOKE[1], YOKE[0], YOKE[2]) - gram[0])
     smallest = np.linalg.eigvalsh(np.stack(residual, axis=-3))[..., 0] - margin
     return np.concatenate([t.reshape(t.shape[:-2] + (-1,)), smallest], axis=-1)
