@@ -417,7 +417,8 @@ def main() -> None:
             print(f"  {e.real:.2e} {abs(e):.2e} {-e.real / abs(e):.2e}   guide {re_:.2e} {freq:.2e} {zeta:.2e}")
     r = residuals(p)[:30]
     print(f"worst residual: {np.abs(r).max():.3f} of half a printed digit (30 numbers)")
-    print(f"smallest physical margin: {constraints(p).min():.4f}")
+    c = constraints(p, margin=0.0)
+    print(f"smallest residual-mass eigenvalue: {c[-9:].min():.4f}; smallest inertia margin: {c[:-9].min():.4f}")
     hub_inertia, l1, l2, wheel_mass, distance, i1, i2 = unpack(p)
     print("hub inertia at B (kg m^2)\n", hub_inertia)
     print("array inertia", np.diag(i1), "L_P\n", l1)
