@@ -458,27 +458,31 @@ def test_cli_sample_ctrl_c_saves_and_says_how_to_resume(tmp_path, sc1u):
     import time
 
     out = tmp_path / "run.npz"
-    args = [sys.executable, "-m", "satdyn", "sample", str(sc1u), "-n", "600", "--chunk-size", "50", "-o", str(out),
+    # 1,500 samples: the interrupt, sent at the first tenth, lands seconds before the run's end even on
+    # a quiet machine (at 600 the run could end first), and the child takes Ctrl-C whatever the
+    # disposition of SIGINT it would inherit from this process
+    args = [sys.executable, "-m", "satdyn", "sample", str(sc1u), "-n", "1500", "--chunk-size", "50", "-o", str(out),
             "--scheduler", "serial", "--progress"]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     lines = []
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:       # the bar shows at once (0 %), then a line per tenth
         lines.append(proc.stderr.readline())
         if "samples" in lines[-1] and "  0%" not in lines[-1]:
             break
-    assert " 0%  0/600 samples" in lines[0], lines
+    assert " 0%  0/1,500 samples" in lines[0], lines
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate(timeout=120)
     assert proc.returncode == 130, stderr
     assert "Traceback" not in stderr
     saved = MonteCarloResult.load(out)
-    assert saved.n >= 50 and saved.n % 50 == 0 and saved.n_requested == 600
-    assert f"satdyn: interrupted: saved the first {saved.n:,} of 600 samples" in stderr
+    assert saved.n >= 50 and saved.n % 50 == 0 and saved.n_requested == 1500
+    assert f"satdyn: interrupted: saved the first {saved.n:,} of 1,500 samples" in stderr
     assert f"resume with:  satdyn sample {sc1u} --resume {out} -o {out}" in stderr
     # the command it gives, as given: the result is the single run's
     resumed = run(sc1u, "--resume", out, "-o", out)
     assert resumed.returncode == 0, resumed.stderr
-    assert "Monte Carlo: 600 samples" in resumed.stdout
-    whole = monte_carlo(uncertain_model(sc1u), 600, chunk_size=50)
+    assert "Monte Carlo: 1,500 samples" in resumed.stdout
+    whole = monte_carlo(uncertain_model(sc1u), 1500, chunk_size=50)
     assert_same_samples(MonteCarloResult.load(out), whole)
