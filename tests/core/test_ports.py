@@ -77,6 +77,16 @@ def free_free(model) -> np.ndarray:
     return np.sort(np.abs(poles[np.abs(poles) > 1e-6]))[::2]
 
 
+def assert_same_nonzero_poles(model, fe, rtol):
+    """The inverse model's poles away from 0 are the FE model's first-order eigenvalues, by modulus."""
+    fe_poles = fe.poles()
+    fe_poles = fe_poles[np.abs(fe_poles) > 1e-3]
+    poles = np.linalg.eigvals(model.inverse_model().A)
+    poles = poles[np.abs(poles) > 1e-3]
+    assert len(poles) == len(fe_poles)
+    assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=rtol)
+
+
 def check_against_fe(sc, fe, at=(0.3, -0.2, 0.1)):
     model = satdyn.build_model(sc, at=list(at))
     w = fe.frequencies()
@@ -156,12 +166,7 @@ def test_beam_carrying_a_sprung_joint_and_a_rigid_body(k, c):
         assert_allclose(model.direct_model()(s), ref, atol=1e-8 * np.abs(ref).max())
         assert_allclose(model.inverse_model()(s), np.linalg.inv(ref), atol=1e-8 * np.abs(np.linalg.inv(ref)).max())
     # the free-free poles: the FE model's first-order eigenvalues (rigid modes and the free joint's at 0 dropped)
-    fe_poles = fe.poles()
-    fe_poles = np.sort_complex(fe_poles[np.abs(fe_poles) > 1e-3])
-    poles = np.linalg.eigvals(model.inverse_model().A)
-    poles = np.sort_complex(poles[np.abs(poles) > 1e-3])
-    assert len(poles) == len(fe_poles)
-    assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=1e-8)
+    assert_same_nonzero_poles(model, fe, rtol=1e-8)
     assert len(model.state_names) == model.inverse_model().nstates
     assert [n for n in model.state_names if n.startswith("joint_")] == (
         (["joint_angle_Beam_Arm"] if k else []) + ["joint_rate_Beam_Arm"])
@@ -183,12 +188,7 @@ def test_beam_carrying_a_spinning_wheel():
         ref = fe.direct_model(s)
         assert_allclose(direct_response(model.structure, s)[0], ref, atol=1e-9 * np.abs(ref).max())
     # gyroscopic free-free poles: the non-zero eigenvalues of the FE quadratic problem
-    fe_poles = fe.poles()
-    fe_poles = np.sort_complex(fe_poles[np.abs(fe_poles) > 1e-3])
-    poles = np.linalg.eigvals(model.inverse_model().A)
-    poles = np.sort_complex(poles[np.abs(poles) > 1e-3])
-    assert len(poles) == len(fe_poles)
-    assert_allclose(np.sort(np.abs(poles)), np.sort(np.abs(fe_poles)), rtol=1e-7)
+    assert_same_nonzero_poles(model, fe, rtol=1e-7)
 
 
 LINK = Beam(length=0.8, n_elements=2, E=2e7, G=8e6, rho=900.0, A=1e-2, Iy=2e-5, Iz=1.5e-5, J=2e-5,
